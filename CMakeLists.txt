@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.22)
+project(isph VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(ISPH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ISPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(ISPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+file(GLOB_RECURSE ISPH_SOURCES CONFIGURE_DEPENDS src/isph/*.cpp)
+add_library(isph_core STATIC ${ISPH_SOURCES})
+target_include_directories(isph_core PUBLIC src)
+target_link_libraries(isph_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus fmt::fmt OpenMP::OpenMP_CXX)
+target_compile_definitions(isph_core PUBLIC ISPH_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/tools/plot_run.py"
+                                             ISPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(isph src/app/main.cpp)
+target_link_libraries(isph PRIVATE isph_core CLI11::CLI11)
+set_target_properties(isph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(ISPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,109 @@
+#pragma once
+// A case: everything a run needs, as plain values. Read from TOML by case_file.hpp; every key is
+// documented in docs/case-file.md with its meaning, units and default.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "isph/core/variants.hpp"
+#include "isph/core/vec2.hpp"
+
+namespace isph {
+
+enum class KernelKind { quintic, cubic, wendland_c2 };
+enum class Layout { rings, lattice };
+enum class Blending { harmonic, arithmetic };         // Eq. (8) WHM, Eq. (7) WAM
+enum class ViscousOperator { nested, pairwise };      // notes §4
+enum class RigidWeights { uniform, mass };            // notes §6
+enum class LinearSolverKind { bicgstab_ilut, bicgstab_jacobi };  // notes §8
+
+inline constexpr std::array<Named<KernelKind>, 3> kernel_names{{
+    {"quintic", KernelKind::quintic, "quintic spline, support 3h"},
+    {"cubic", KernelKind::cubic, "cubic spline, support 2h"},
+    {"wendland", KernelKind::wendland_c2, "Wendland C2, support 2h"},
+}};
+inline constexpr std::array<Named<Layout>, 2> layout_names{{
+    {"rings", Layout::rings, "concentric circles about the first body's centre (paper, Fig. 1)"},
+    {"lattice", Layout::lattice, "square lattice with spacing dx"},
+}};
+inline constexpr std::array<Named<Blending>, 2> blending_names{{
+    {"harmonic", Blending::harmonic, "weighted harmonic mean, Eq. (8)"},
+    {"arithmetic", Blending::arithmetic, "weighted arithmetic mean, Eq. (7)"},
+}};
+inline constexpr std::array<Named<ViscousOperator>, 2> viscous_operator_names{{
+    {"nested", ViscousOperator::nested, "corrected divergence of mu (grad u + grad u^T), the paper's form"},
+    {"pairwise", ViscousOperator::pairwise, "pairwise Laplacian with a pair viscosity (Eq. 19 style)"},
+}};
+inline constexpr std::array<Named<RigidWeights>, 2> rigid_weight_names{{
+    {"uniform", RigidWeights::uniform, "plain mean over solid particles, Eq. (9)-(10)"},
+    {"mass", RigidWeights::mass, "mass-weighted mean (rho / psi)"},
+}};
+inline constexpr std::array<Named<LinearSolverKind>, 2> linear_solver_names{{
+    {"bicgstab-ilut", LinearSolverKind::bicgstab_ilut, "Eigen BiCGSTAB with incomplete LU (ILUT)"},
+    {"bicgstab-jacobi", LinearSolverKind::bicgstab_jacobi, "Eigen BiCGSTAB with a diagonal preconditioner"},
+}};
+
+struct DomainConfig {
+  double width = 8.0;    // box [0, width] x [0, height], in disk diameters
+  double height = 24.0;
+};
+
+struct FluidConfig {
+  double reynolds = 39.1;  // Re = rho_f sqrt(g d^3) / mu_f, Eq. (5)
+};
+
+struct BodyConfig {
+  std::string shape = "disk";
+  double diameter = 1.0;
+  Vec2 center{4.0, 16.0};
+  double density_ratio = 1.25;   // R = rho_s / rho_f
+  double viscosity_ratio = 100;  // M = mu_s / mu_f
+};
+
+struct NumericsConfig {
+  double resolution = 18.0;  // particles per unit length (per diameter of a unit disk), d/dx
+  Layout layout = Layout::rings;
+  double ring_offset = 0.5;  // ring radii (k - offset) dx; 0.5 is the default, 0 the paper's "10 circles"
+  KernelKind kernel = KernelKind::quintic;         // derivatives and psi
+  KernelKind colour_kernel = KernelKind::cubic;    // colour function, Eq. (6)
+  double h_over_dx = 1.0;
+  Blending viscosity_blending = Blending::harmonic;
+  Blending density_blending = Blending::harmonic;
+  ViscousOperator viscous_operator = ViscousOperator::nested;
+  RigidWeights rigid_weights = RigidWeights::uniform;
+  double cfl = 0.25;            // dt <= cfl h / u_max
+  double force_number = 0.25;   // dt <= force_number sqrt(h / |f|max)
+  double dt_max = 0.1;
+  double dt_min = 1e-7;         // a step below this is a failure
+  bool viscous_limit = false;   // dt <= viscous_number rho h^2 Re / mu over fluid particles
+  double viscous_number = 0.125;
+  double shifting = 0.06;       // beta of Xu et al. (2009)
+  double end_time = 40.0;
+  double tensor_det_min = 0.05;  // det a below this: a = I
+  double max_velocity = 10.0;    // u_max above this is a runaway
+  LinearSolverKind ppe_solver = LinearSolverKind::bicgstab_ilut;
+  double ppe_tolerance = 1e-8;
+  int ppe_max_iterations = 2000;
+  int reorder_interval = 20;     // steps between reorderings of particles by cell
+  int max_steps = 0;             // 0: no limit
+};
+
+struct OutputConfig {
+  double snapshot_interval = 1.0;  // simulated time between VTK snapshots; 0 disables them
+  bool plots = true;               // draw plots/ at the end of a run
+  double progress_interval = 1.0;  // wall seconds between progress lines on a terminal
+};
+
+struct Case {
+  std::string name = "case";
+  DomainConfig domain;
+  FluidConfig fluid;
+  std::vector<BodyConfig> bodies;
+  NumericsConfig numerics;
+  OutputConfig output;
+
+  double dx() const { return 1.0 / numerics.resolution; }
+  double h() const { return numerics.h_over_dx * dx(); }
+};
+
+}  // namespace isph

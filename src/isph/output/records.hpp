@@ -1,0 +1,49 @@
+#pragma once
+// What one step reports and what a run sums up; the writers in this folder turn them into files.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "isph/bodies/body_state.hpp"
+
+namespace isph {
+
+struct StepRecord {
+  std::int64_t step = 0;
+  double t = 0.0;    // time at the end of the step
+  double dt = 0.0;
+  std::string dt_limit;  // "cfl", "force", "dt_max", "viscous"
+  double u_max = 0.0;
+  int ppe_iterations = 0;
+  double ppe_residual = 0.0;
+  double divergence_max = 0.0;  // max |div u*| before projection
+  double psi_min = 0.0;         // min number density over real particles
+  std::int64_t wall_reflections = 0;  // particles put back inside the box this step
+  std::vector<BodyState> bodies;
+};
+
+struct PhaseTimes {  // wall seconds spent in each phase of the step loop
+  double neighbours = 0.0, operators = 0.0, assembly = 0.0, solve = 0.0, output = 0.0;
+};
+
+struct RunSummary {
+  std::string case_name;
+  std::string status = "running";  // "completed", "failed", "running"
+  std::string failure;             // the message, when failed
+  std::int64_t particles = 0;
+  std::int64_t solid_particles = 0;
+  double resolution = 0.0;
+  std::int64_t steps = 0;
+  double end_time = 0.0;  // simulated time reached
+  std::optional<double> t_at_y6;   // first body's first crossing of y = 6
+  std::optional<double> uy_at_y6;
+  double max_lateral_drift = 0.0;  // max |x - x0| of the first body before it reaches y = 1
+  double wall_seconds = 0.0;
+  double particle_steps_per_second = 0.0;
+  double ppe_iterations_mean = 0.0;
+  double driving_force_mean = 0.0;  // mean of (1 - 1/rho) over the first body's solid particles (notes §6)
+  PhaseTimes times;
+};
+
+}  // namespace isph

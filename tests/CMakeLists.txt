@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# tests/unit/test_*.cpp: fast unit and physics tests (label "unit", also run under the sanitizers).
+# tests/runs/test_*.cpp: whole runs of the solver and of the isph command (label "run").
+function(isph_test_dir dir label)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/test_*.cpp)
+  foreach(source ${sources})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE isph_core GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE ISPH_BINARY="$<TARGET_FILE:isph>")
+    add_dependencies(${name} isph)
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 120)
+  endforeach()
+endfunction()
+
+isph_test_dir(unit unit)
+isph_test_dir(runs run)
