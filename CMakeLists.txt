@@ -31,6 +31,19 @@ target_link_libraries(isph_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus 
 target_compile_definitions(isph_core PUBLIC ISPH_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/tools/plot_run.py"
                                              ISPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# hypre (BoomerAMG) for the scalable pressure solve; optional, Debian's build comes with MPI.
+find_package(MPI COMPONENTS CXX)
+find_library(HYPRE_LIBRARY NAMES HYPRE)
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre)
+if(HYPRE_LIBRARY AND HYPRE_INCLUDE_DIR AND MPI_CXX_FOUND)
+  message(STATUS "isph: hypre found: ${HYPRE_LIBRARY}")
+  target_include_directories(isph_core PRIVATE ${HYPRE_INCLUDE_DIR})
+  target_link_libraries(isph_core PRIVATE ${HYPRE_LIBRARY} MPI::MPI_CXX)
+  target_compile_definitions(isph_core PUBLIC ISPH_HAVE_HYPRE)
+else()
+  message(STATUS "isph: hypre not found; numerics.ppe_solver = \"bicgstab-amg\" is unavailable")
+endif()
+
 add_executable(isph src/app/main.cpp)
 target_link_libraries(isph PRIVATE isph_core CLI11::CLI11)
 set_target_properties(isph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

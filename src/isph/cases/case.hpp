@@ -15,7 +15,7 @@ enum class Layout { rings, lattice };
 enum class Blending { harmonic, arithmetic };         // Eq. (8) WHM, Eq. (7) WAM
 enum class ViscousOperator { nested, pairwise };      // notes §4
 enum class RigidWeights { uniform, mass };            // notes §6
-enum class LinearSolverKind { bicgstab_ilut, bicgstab_jacobi };  // notes §8
+enum class LinearSolverKind { bicgstab_amg, bicgstab_ilut, bicgstab_jacobi };  // notes §8
 
 inline constexpr std::array<Named<KernelKind>, 3> kernel_names{{
     {"quintic", KernelKind::quintic, "quintic spline, support 3h"},
@@ -38,7 +38,8 @@ inline constexpr std::array<Named<RigidWeights>, 2> rigid_weight_names{{
     {"uniform", RigidWeights::uniform, "plain mean over solid particles, Eq. (9)-(10)"},
     {"mass", RigidWeights::mass, "mass-weighted mean (rho / psi)"},
 }};
-inline constexpr std::array<Named<LinearSolverKind>, 2> linear_solver_names{{
+inline constexpr std::array<Named<LinearSolverKind>, 3> linear_solver_names{{
+    {"bicgstab-amg", LinearSolverKind::bicgstab_amg, "hypre BiCGSTAB with a BoomerAMG V-cycle as preconditioner"},
     {"bicgstab-ilut", LinearSolverKind::bicgstab_ilut, "Eigen BiCGSTAB with incomplete LU (ILUT)"},
     {"bicgstab-jacobi", LinearSolverKind::bicgstab_jacobi, "Eigen BiCGSTAB with a diagonal preconditioner"},
 }};
@@ -81,7 +82,7 @@ struct NumericsConfig {
   double end_time = 40.0;
   double tensor_det_min = 0.05;  // det a below this: a = I
   double max_velocity = 10.0;    // u_max above this is a runaway
-  LinearSolverKind ppe_solver = LinearSolverKind::bicgstab_ilut;
+  LinearSolverKind ppe_solver = LinearSolverKind::bicgstab_amg;
   double ppe_tolerance = 1e-8;
   int ppe_max_iterations = 2000;
   int reorder_interval = 20;     // steps between reorderings of particles by cell

@@ -1,0 +1,86 @@
+// The isph command line: isph run CASE [--out DIR] [--set K=V]... [--threads N] | isph check CASE.
+// Nothing physical lives here: it reads a case, hands it to the library and maps errors to exit codes
+// (2: bad input, 3: numerical failure).
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "isph/cases/case_file.hpp"
+#include "isph/core/errors.hpp"
+#include "isph/stepping/run.hpp"
+
+namespace {
+
+constexpr int exit_input = 2, exit_numerical = 3;
+
+std::string optional_number(const std::optional<double>& v, const char* format) {
+  return v ? fmt::format(fmt::runtime(format), *v) : std::string("never");
+}
+
+void print_summary(const isph::RunSummary& s, const std::filesystem::path& dir) {
+  fmt::print("case {}: {} particles ({} solid), d/dx = {:g}, {} steps to t = {:.3f}\n", s.case_name, s.particles,
+             s.solid_particles, s.resolution, s.steps, s.end_time);
+  fmt::print("  t at y = 6:   {}\n  u_y at y = 6: {}\n", optional_number(s.t_at_y6, "{:.4f}"),
+             optional_number(s.uy_at_y6, "{:.4f}"));
+  fmt::print("  max |x - x0| before y = 1: {:.4f}; mean driving force (1 - 1/rho) over the solid: {:.4f}\n",
+             s.max_lateral_drift, s.driving_force_mean);
+  fmt::print("  wall time {:.1f} s, {:.3g} particle-steps/s, {:.1f} PPE iterations per step\n", s.wall_seconds,
+             s.particle_steps_per_second, s.ppe_iterations_mean);
+  fmt::print("  output in {}\n", dir.string());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"isph: incompressible SPH for rigid bodies settling in a viscous fluid"};
+  app.require_subcommand(1);
+  app.footer("Case-file keys (see docs/case-file.md):\n" + isph::describe_keys());
+
+  std::string case_path, out_dir;
+  std::vector<std::string> overrides;
+  int threads = 0;
+  auto* run = app.add_subcommand("run", "run a case to its end time");
+  run->add_option("case", case_path, "case file (TOML)")->required();
+  run->add_option("--out", out_dir, "output directory (default results/<case name>)");
+  run->add_option("--set", overrides, "override a case key, e.g. --set numerics.resolution=10")->take_all();
+  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+
+  auto* check = app.add_subcommand("check", "read and validate a case file, then exit");
+  check->add_option("case", case_path, "case file (TOML)")->required();
+  check->add_option("--set", overrides, "override a case key")->take_all();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : exit_input;
+  }
+
+  try {
+    const isph::Case c = isph::read_case_file(case_path, overrides);
+    if (check->parsed()) {
+      fmt::print("{}: valid ({} bod{}, d/dx = {:g}, end_time = {:g})\n", case_path, c.bodies.size(),
+                 c.bodies.size() == 1 ? "y" : "ies", c.numerics.resolution, c.numerics.end_time);
+      return 0;
+    }
+    if (threads > 0) omp_set_num_threads(threads);
+    isph::RunOptions options;
+    options.directory = out_dir.empty() ? std::filesystem::path("results") / c.name : std::filesystem::path(out_dir);
+    options.progress = isatty(STDERR_FILENO) != 0;
+    const isph::RunSummary s = isph::run_case(c, options);
+    print_summary(s, options.directory);
+    return 0;
+  } catch (const isph::InputError& e) {
+    std::fprintf(stderr, "isph: error: %s\n", e.what());
+    return exit_input;
+  } catch (const isph::NumericalFailure& e) {
+    std::fprintf(stderr, "isph: run failed: %s\n", e.what());
+    return exit_numerical;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "isph: error: %s\n", e.what());
+    return exit_input;
+  }
+}

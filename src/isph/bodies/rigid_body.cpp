@@ -1,0 +1,53 @@
+#include "isph/bodies/rigid_body.hpp"
+
+namespace isph {
+
+namespace {
+double weight_of(const ParticleSet& p, std::int32_t j, RigidWeights weights) {
+  return weights == RigidWeights::mass ? p.density[j] / p.number_density[j] : 1.0;  // m_j = rho_j V_j
+}
+}  // namespace
+
+RigidMotion reduce_to_rigid(const RigidBody& body, const ParticleSet& particles, const std::vector<Vec2>& u,
+                            RigidWeights weights) {
+  double total = 0.0;
+  Vec2 momentum;
+  for (const auto j : body.members) {
+    const double w = weight_of(particles, j, weights);
+    total += w;
+    momentum += w * u[j];
+  }
+  RigidMotion m;
+  if (total <= 0.0) return m;
+  m.U = (1.0 / total) * momentum;  // Eq. (9)
+  double spin = 0.0, inertia = 0.0;
+  for (const auto j : body.members) {
+    const double w = weight_of(particles, j, weights);
+    const Vec2 s = particles.position[j] - body.state.centre;
+    spin += w * cross(s, u[j] - m.U);
+    inertia += w * norm2(s);
+  }
+  m.omega = inertia > 0.0 ? spin / inertia : 0.0;  // Eq. (10)
+  return m;
+}
+
+RigidMotion project_rigid(const RigidBody& body, const ParticleSet& particles, std::vector<Vec2>& u,
+                          RigidWeights weights) {
+  const RigidMotion m = reduce_to_rigid(body, particles, u, weights);
+  for (const auto j : body.members)
+    u[j] = m.U + m.omega * perp(particles.position[j] - body.state.centre);  // Eq. (11)
+  return m;
+}
+
+void place_rigidly(const RigidBody& body, ParticleSet& particles) {
+  for (const auto j : body.members)
+    particles.position[j] = body.state.centre + rotate(particles.body_offset[j], body.state.theta);
+}
+
+void collect_members(const ParticleSet& particles, std::vector<RigidBody>& bodies) {
+  for (auto& b : bodies) b.members.clear();
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    if (particles.is_solid(i)) bodies[particles.phase[i]].members.push_back(static_cast<std::int32_t>(i));
+}
+
+}  // namespace isph

@@ -1,0 +1,43 @@
+#pragma once
+// Rigid bodies: the reduction of the solid particles' velocities to (U, omega), Eq. (9)-(10), and the
+// rigid velocities assigned back, Eq. (11); rigid placement of the solid particles (notes §6).
+#include <cstdint>
+#include <vector>
+
+#include "isph/bodies/body_state.hpp"
+#include "isph/cases/case.hpp"
+#include "isph/particles/particle_set.hpp"
+
+namespace isph {
+
+struct RigidBody {
+  BodyState state;
+  std::vector<std::int32_t> members;  // indices of its solid particles (rebuilt after each reordering)
+};
+
+// Rotation of an offset by theta.
+inline Vec2 rotate(Vec2 s, double theta) {
+  const double c = std::cos(theta), sn = std::sin(theta);
+  return {c * s.x - sn * s.y, sn * s.x + c * s.y};
+}
+
+// Eq. (9)-(10) with weights w_j about the body centre r_c: U = sum w u / sum w,
+// omega = sum w (s x (u - U))_z / sum w |s|^2 with s = r_j - r_c.
+struct RigidMotion {
+  Vec2 U;
+  double omega = 0.0;
+};
+RigidMotion reduce_to_rigid(const RigidBody& body, const ParticleSet& particles, const std::vector<Vec2>& u,
+                            RigidWeights weights);
+
+// Eq. (9)-(11): replace the velocities of the body's particles by the rigid motion they average to.
+RigidMotion project_rigid(const RigidBody& body, const ParticleSet& particles, std::vector<Vec2>& u,
+                          RigidWeights weights);
+
+// Place the solid particles rigidly from their reference offsets: r_j = X + R(theta) s_j.
+void place_rigidly(const RigidBody& body, ParticleSet& particles);
+
+// Rebuild the member lists of all bodies from the phase field.
+void collect_members(const ParticleSet& particles, std::vector<RigidBody>& bodies);
+
+}  // namespace isph

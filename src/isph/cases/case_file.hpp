@@ -1,0 +1,31 @@
+#pragma once
+// Reading a case from TOML: sections [domain], [fluid], [[bodies]], [numerics], [output]; every key is listed
+// once in case_file.cpp, which serves the parser, the validator's messages and `isph --help` (describe_keys).
+// Any failure throws InputError with a message naming the dotted key and, where known, the file and line.
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "isph/cases/case.hpp"
+
+namespace isph {
+
+// Parses the file, applies the "key=value" overrides (--set), validates. Case::name is the file's stem.
+Case read_case_file(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
+
+// The same from TOML text; `name` becomes Case::name and stands for the file in messages.
+Case read_case_string(std::string_view toml_text, const std::vector<std::string>& overrides = {},
+                      std::string name = "case");
+
+// Range and geometry checks: every key in its allowed range, at least one body, bodies inside the box with
+// one particle spacing to spare, no two bodies overlapping. Throws InputError naming the key.
+void validate(const Case& c);
+
+// Every key with its meaning, units, allowed values and default: the text of `isph --help`.
+std::string describe_keys();
+
+// The dotted name of every key, bodies written "bodies.N.<key>", in the order describe_keys lists them.
+std::vector<std::string> key_names();
+
+}  // namespace isph

@@ -1,0 +1,38 @@
+#pragma once
+// The loop drivers: what one particle computes is a function of i; how the loop runs lives here only.
+#include <cstddef>
+#include <limits>
+
+namespace isph {
+
+template <class F>
+void for_each_particle(std::size_t n, F&& f) {
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) f(i);
+}
+
+template <class F>
+double max_over(std::size_t n, F&& f) {
+  double m = -std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(static) reduction(max : m)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v = f(i);
+    m = v > m ? v : m;
+  }
+  return m;
+}
+
+template <class F>
+double min_over(std::size_t n, F&& f) {
+  return -max_over(n, [&f](std::size_t i) { return -f(i); });
+}
+
+template <class F>
+double sum_over(std::size_t n, F&& f) {
+  double s = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : s)
+  for (std::size_t i = 0; i < n; ++i) s += f(i);
+  return s;
+}
+
+}  // namespace isph

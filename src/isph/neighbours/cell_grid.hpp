@@ -1,0 +1,48 @@
+#pragma once
+// A uniform grid of square cells, side >= the kernel support, over a rectangle; points are binned by a
+// counting sort so that each cell's points are contiguous.
+#include <cstdint>
+#include <vector>
+
+#include "isph/core/vec2.hpp"
+
+namespace isph {
+
+class CellGrid {
+ public:
+  // Cells of side >= cell_size covering [lo, hi].
+  void reset(Vec2 lo, Vec2 hi, double cell_size);
+  void bin(const std::vector<Vec2>& points);
+
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  int cell_x(Vec2 p) const;
+  int cell_y(Vec2 p) const;
+  int cell_of(Vec2 p) const { return cell_y(p) * nx_ + cell_x(p); }
+  // Points of cell c are sorted()[start(c) .. start(c + 1)).
+  std::int32_t start(int c) const { return cell_start_[c]; }
+  const std::vector<std::int32_t>& sorted() const { return sorted_; }
+
+  // Visit every point in the 3x3 block of cells around p.
+  template <class F>
+  void for_each_near(Vec2 p, F&& f) const {
+    const int cx = cell_x(p), cy = cell_y(p);
+    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny_ - 1); ++y) {
+      const int row = y * nx_;
+      const int c0 = row + std::max(cx - 1, 0), c1 = row + std::min(cx + 1, nx_ - 1);
+      for (std::int32_t k = cell_start_[c0]; k < cell_start_[c1 + 1]; ++k) f(sorted_[k]);
+    }
+  }
+
+ private:
+  Vec2 lo_;
+  Vec2 inv_size_{1.0, 1.0};
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::int32_t> cell_start_, sorted_, cell_index_, cursor_;
+};
+
+// The permutation that orders particles by cell (row-major cells), stable within a cell:
+// new position k holds old particle order[k].
+void order_by_cell(const CellGrid& grid, const std::vector<Vec2>& positions, std::vector<std::int32_t>& order);
+
+}  // namespace isph

@@ -1,0 +1,89 @@
+#pragma once
+// The corrected SPH operators of the paper, Eq. (18)-(20), as functions of one particle i and its
+// neighbour row. Conventions (notes §4): r_ij = r_i - r_j, grad_i W_ij = W'(r) r_ij / r, V_j = 1 / psi_j,
+// self term and wall images included; image j carries its parent's scalars and S_j times its vectors.
+#include <vector>
+
+#include "isph/boundaries/points.hpp"
+#include "isph/core/vec2.hpp"
+#include "isph/neighbours/neighbour_list.hpp"
+
+namespace isph {
+
+struct Neighbourhood {
+  const NeighbourList& list;
+  const Points& points;
+  const std::vector<double>& psi;  // number density of the real particles
+
+  double volume(std::int32_t j) const { return 1.0 / psi[points.parent[j]]; }
+  Vec2 r_ij(std::size_t i, std::int32_t j) const { return points.position[i] - points.position[j]; }
+};
+
+// The corrective tensor of particle i: its inverse (for Eq. 18) and the Laplacian factor of Eq. (20).
+struct Correction {
+  std::vector<Mat2> a_inverse;
+  std::vector<double> laplacian_factor;  // 8 / (2 + a^kk)
+};
+
+// a_i^{kl} = sum_j V_j (x_j - x_i)^k dW_ij/dx_i^l; tends to +I on a full support (notes §4).
+inline Mat2 corrective_tensor(const Neighbourhood& nb, std::size_t i) {
+  Mat2 a;
+  for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
+    const auto j = nb.list.index[k];
+    a += nb.volume(j) * Mat2::outer(-nb.r_ij(i, j), nb.list.gradW[k]);
+  }
+  return a;
+}
+
+// Eq. (18) for a scalar: (grad f)_k a^{kl} = sum_j V_j (f_j - f_i) dW/dx^l, so grad f = b a^{-1} (row form).
+inline Vec2 gradient(const Neighbourhood& nb, const Correction& c, const std::vector<double>& f, std::size_t i) {
+  Vec2 b;
+  for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
+    const auto j = nb.list.index[k];
+    b += (nb.volume(j) * (f[nb.points.parent[j]] - f[i])) * nb.list.gradW[k];
+  }
+  return b * c.a_inverse[i];
+}
+
+// Eq. (18) for a vector: G^{mk} = du^m/dx^k = B a^{-1}, B^{ml} = sum_j V_j (u_j - u_i)^m dW/dx^l.
+inline Mat2 vector_gradient(const Neighbourhood& nb, const Correction& c, const std::vector<Vec2>& u,
+                            std::size_t i) {
+  Mat2 B;
+  for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
+    const auto j = nb.list.index[k];
+    B += nb.volume(j) * Mat2::outer(nb.points.vector_at(u, j) - u[i], nb.list.gradW[k]);
+  }
+  return B * c.a_inverse[i];
+}
+
+// Divergence: the trace of the corrected gradient.
+inline double divergence(const Neighbourhood& nb, const Correction& c, const std::vector<Vec2>& u,
+                         std::size_t i) {
+  return vector_gradient(nb, c, u, i).trace();
+}
+
+// Eq. (20): weight of the pair (i, j) in lap f_i = sum_j w_ij (f_i - f_j), before any pair coefficient.
+inline double laplacian_weight(const Neighbourhood& nb, const Correction& c, std::size_t i, std::int64_t k,
+                               double eta2) {
+  const auto j = nb.list.index[k];
+  const Vec2 rij = nb.r_ij(i, j);
+  return c.laplacian_factor[i] * nb.volume(j) * dot(rij, nb.list.gradW[k]) / (norm2(rij) + eta2);
+}
+
+// Eq. (20) applied to a vector field with a pair coefficient: sum_j w_ij coef_ij (u_i - u_j).
+template <class PairCoefficient>
+Vec2 vector_laplacian(const Neighbourhood& nb, const Correction& c, const std::vector<Vec2>& u, std::size_t i,
+                      double eta2, PairCoefficient&& coefficient) {
+  Vec2 lap;
+  for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
+    const auto j = nb.list.index[k];
+    lap += (laplacian_weight(nb, c, i, k, eta2) * coefficient(nb.points.parent[j])) *
+           (u[i] - nb.points.vector_at(u, j));
+  }
+  return lap;
+}
+
+// Compute the correction of every real particle; a near-singular tensor (det a < det_min) falls back to I.
+void compute_correction(const Neighbourhood& nb, double det_min, Correction& c);
+
+}  // namespace isph

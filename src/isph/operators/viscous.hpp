@@ -1,0 +1,48 @@
+#pragma once
+// The viscous term div tau of Eq. (2)-(3) in its two forms (notes §4).
+#include <vector>
+
+#include "isph/cases/case.hpp"
+#include "isph/operators/operators.hpp"
+
+namespace isph {
+
+// Stress tau = mu (G + G^T), Eq. (3), from the velocity gradient G seen at point j (images: G' = S G R).
+inline Mat2 stress_at(const Neighbourhood& nb, const std::vector<Mat2>& G, const std::vector<double>& mu,
+                      std::int32_t j) {
+  const Mat2 g = nb.points.gradient_at(G, j);
+  return mu[nb.points.parent[j]] * (g + g.transpose());
+}
+
+// Nested form: corrected divergence of tau, each row of tau a vector field; G holds grad u of every real
+// particle (first pass), this is the second pass.
+inline Vec2 nested_viscous_divergence(const Neighbourhood& nb, const Correction& c, const std::vector<Mat2>& G,
+                                      const std::vector<double>& mu, std::size_t i) {
+  const auto self = static_cast<std::int32_t>(i);
+  const Mat2 tau_i = stress_at(nb, G, mu, self);
+  Mat2 Bx, By;  // B_m^{kl} = sum_j V_j (tau_j - tau_i)^{mk} dW/dx^l for rows m = x, y
+  for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
+    const auto j = nb.list.index[k];
+    const Mat2 dtau = stress_at(nb, G, mu, j) - tau_i;
+    const double v = nb.volume(j);
+    Bx += v * Mat2::outer({dtau.xx, dtau.xy}, nb.list.gradW[k]);
+    By += v * Mat2::outer({dtau.yx, dtau.yy}, nb.list.gradW[k]);
+  }
+  const Mat2& ainv = c.a_inverse[i];
+  return {(Bx * ainv).trace(), (By * ainv).trace()};
+}
+
+// Pair viscosity of the pairwise form: harmonic mean for WHM, arithmetic for WAM.
+inline double pair_viscosity(Blending blending, double mu_i, double mu_j) {
+  return blending == Blending::harmonic ? 2.0 * mu_i * mu_j / (mu_i + mu_j) : 0.5 * (mu_i + mu_j);
+}
+
+// Pairwise form (Eq. 19-20 style): sum_j w_ij mu_ij (u_i - u_j); drops the grad u^T term.
+inline Vec2 pairwise_viscous_term(const Neighbourhood& nb, const Correction& c, const std::vector<Vec2>& u,
+                                  const std::vector<double>& mu, Blending blending, double eta2,
+                                  std::size_t i) {
+  return vector_laplacian(nb, c, u, i, eta2,
+                          [&](std::int32_t p) { return pair_viscosity(blending, mu[i], mu[p]); });
+}
+
+}  // namespace isph

@@ -1,0 +1,109 @@
+#include "isph/output/summary_json.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <stdexcept>
+
+namespace isph {
+namespace {
+
+// Shortest round-trip form; JSON has no NaN or infinity, so those become null.
+std::string json_number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "null"; }
+
+std::string json_number(const std::optional<double>& v) { return v ? json_number(*v) : "null"; }
+
+std::string json_phase_seconds(const PhaseTimes& t) {
+  return fmt::format(R"({{"neighbours":{},"operators":{},"assembly":{},"solve":{},"output":{}}})",
+                     json_number(t.neighbours), json_number(t.operators), json_number(t.assembly),
+                     json_number(t.solve), json_number(t.output));
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view contents) {
+  std::filesystem::path tmp = path;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::out | std::ios::trunc | std::ios::binary);
+    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+    out.close();
+    if (!out) throw std::runtime_error(fmt::format("cannot write summary file '{}'", tmp.string()));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    throw std::runtime_error(
+        fmt::format("cannot rename '{}' to '{}': {}", tmp.string(), path.string(), ec.message()));
+  }
+}
+
+}  // namespace
+
+std::string json_string(std::string_view s) {
+  std::string out = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          fmt::format_to(std::back_inserter(out), "\\u{:04x}", static_cast<unsigned>(c));
+        } else {
+          out += c;  // UTF-8 passes through unchanged
+        }
+    }
+  }
+  return out + '"';
+}
+
+std::string summary_json(const RunSummary& s) {
+  std::string out = "{";
+  auto key = [&out](std::string_view name, std::string_view value) {
+    if (out.size() > 1) out += ',';
+    fmt::format_to(std::back_inserter(out), "\"{}\":{}", name, value);
+  };
+  key("case", json_string(s.case_name));
+  key("status", json_string(s.status));
+  key("failure", s.failure.empty() ? "null" : json_string(s.failure));
+  key("particles", fmt::format("{}", s.particles));
+  key("solid_particles", fmt::format("{}", s.solid_particles));
+  key("resolution", json_number(s.resolution));
+  key("steps", fmt::format("{}", s.steps));
+  key("end_time", json_number(s.end_time));
+  key("t_at_y6", json_number(s.t_at_y6));
+  key("uy_at_y6", json_number(s.uy_at_y6));
+  key("max_lateral_drift", json_number(s.max_lateral_drift));
+  key("wall_seconds", json_number(s.wall_seconds));
+  key("particle_steps_per_second", json_number(s.particle_steps_per_second));
+  key("ppe_iterations_mean", json_number(s.ppe_iterations_mean));
+  key("driving_force_mean", json_number(s.driving_force_mean));
+  key("phase_seconds", json_phase_seconds(s.times));
+  return out + "}\n";
+}
+
+void write_summary_json(const std::filesystem::path& path, const RunSummary& summary) {
+  write_file_atomically(path, summary_json(summary));
+}
+
+}  // namespace isph

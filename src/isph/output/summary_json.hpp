@@ -1,0 +1,24 @@
+#pragma once
+// The run summary as one compact JSON object (the Table-2 numbers, sizes, timings). Written to a temporary
+// file and renamed over the target, so a reader never sees half a file.
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "isph/output/records.hpp"
+
+namespace isph {
+
+// Keys: case, status, failure (null when empty), particles, solid_particles, resolution, steps, end_time,
+// t_at_y6, uy_at_y6 (null when absent), max_lateral_drift, wall_seconds, particle_steps_per_second,
+// ppe_iterations_mean, driving_force_mean, phase_seconds {neighbours, operators, assembly, solve, output}.
+// Non-finite numbers are written as null. std::runtime_error naming the path on failure.
+void write_summary_json(const std::filesystem::path& path, const RunSummary& summary);
+
+// The JSON text written by write_summary_json, newline-terminated.
+std::string summary_json(const RunSummary& summary);
+
+// A JSON string literal, quotes included, with ", \ and control characters escaped.
+std::string json_string(std::string_view s);
+
+}  // namespace isph

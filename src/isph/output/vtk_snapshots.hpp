@@ -1,0 +1,46 @@
+#pragma once
+// Particle snapshots in VTK XML (.vtu, inline base64 binary) and the ParaView series file (.pvd) that lists
+// them. The fields written are those the ParticleSet registry marks for snapshots; none is named here.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "isph/particles/particle_set.hpp"
+
+namespace isph {
+
+// Standard base64 (RFC 4648, with '=' padding) of a byte string.
+std::string base64_encode(std::string_view bytes);
+
+// The .vtu text of one snapshot: one VTK_VERTEX cell per particle, points (x, y, 0) from the position
+// field, point data for every other snapshot field (Vec2 as 3-component Float64 with z = 0, double as
+// Float64, int32 as Int32), and the time as field data TimeValue.
+std::string vtu_text(const ParticleSet& particles, double t);
+
+class VtkSeries {
+ public:
+  // Creates output_dir/snapshots/ (and output_dir) if needed.
+  explicit VtkSeries(const std::filesystem::path& output_dir);
+
+  // Writes output_dir/snapshots/particles_NNNNN.vtu (NNNNN = the number of snapshots before this one), then
+  // rewrites output_dir/particles.pvd to list every snapshot so far. Both files are written to a temporary
+  // name and renamed, so they are always complete. Returns the path of the .vtu.
+  std::filesystem::path write(const ParticleSet& particles, double t);
+
+  std::size_t snapshot_count() const { return entries_.size(); }
+  std::filesystem::path pvd_path() const { return dir_ / "particles.pvd"; }
+
+ private:
+  struct Entry {
+    double t;
+    std::string file;  // relative to dir_
+  };
+  std::string pvd_text() const;
+
+  std::filesystem::path dir_;
+  std::vector<Entry> entries_;
+};
+
+}  // namespace isph

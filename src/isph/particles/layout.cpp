@@ -1,0 +1,73 @@
+#include "isph/particles/layout.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace isph {
+
+namespace {
+
+std::int32_t owner(const Case& c, Vec2 p) {
+  for (std::size_t b = 0; b < c.bodies.size(); ++b)
+    if (norm(p - c.bodies[b].center) < 0.5 * c.bodies[b].diameter) return static_cast<std::int32_t>(b);
+  return fluid_phase;
+}
+
+bool clear_of_walls(const Case& c, Vec2 p) {
+  const double m = 0.5 * c.dx() - 1e-12;
+  return p.x >= m && p.x <= c.domain.width - m && p.y >= m && p.y <= c.domain.height - m;
+}
+
+template <class F>
+void each_ring_point(const Case& c, F&& add) {
+  const double dx = c.dx();
+  const Vec2 centre = c.bodies.empty() ? Vec2{0.5 * c.domain.width, 0.5 * c.domain.height} : c.bodies[0].center;
+  const double reach = std::hypot(std::max(centre.x, c.domain.width - centre.x),
+                                  std::max(centre.y, c.domain.height - centre.y));
+  if (c.numerics.ring_offset == 0.0) add(centre);  // the paper's centre particle
+  for (int k = 1;; ++k) {
+    const double r = (k - c.numerics.ring_offset) * dx;
+    if (r > reach) break;
+    const int count = std::max(1, static_cast<int>(std::lround(2.0 * std::numbers::pi * r / dx)));
+    for (int m = 0; m < count; ++m) {
+      const double angle = 2.0 * std::numbers::pi * m / count;
+      add(centre + r * Vec2{std::cos(angle), std::sin(angle)});
+    }
+  }
+}
+
+template <class F>
+void each_lattice_point(const Case& c, F&& add) {
+  const double dx = c.dx();
+  const int nx = static_cast<int>(std::floor(c.domain.width / dx + 1e-9));
+  const int ny = static_cast<int>(std::floor(c.domain.height / dx + 1e-9));
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) add(Vec2{(i + 0.5) * dx, (j + 0.5) * dx});
+}
+
+}  // namespace
+
+ParticleSet make_layout(const Case& c) {
+  std::vector<Vec2> positions;
+  auto add = [&](Vec2 p) {
+    if (clear_of_walls(c, p)) positions.push_back(p);
+  };
+  if (c.numerics.layout == Layout::rings)
+    each_ring_point(c, add);
+  else
+    each_lattice_point(c, add);
+
+  ParticleSet particles;
+  particles.resize(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    particles.position[i] = positions[i];
+    particles.phase[i] = owner(c, positions[i]);
+    particles.id[i] = static_cast<std::int32_t>(i);
+    particles.number_density[i] = 1.0;
+    particles.density[i] = 1.0;
+    particles.viscosity[i] = 1.0;
+  }
+  return particles;
+}
+
+}  // namespace isph

@@ -1,0 +1,11 @@
+#pragma once
+#include <memory>
+
+#include "isph/pressure/linear_solver.hpp"
+
+namespace isph {
+
+// BiCGSTAB preconditioned by one BoomerAMG V-cycle (hypre); throws InputError if isph was built without hypre.
+std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterations);
+
+}  // namespace isph

@@ -1,0 +1,29 @@
+#pragma once
+// The linear-solver interface for the pressure Poisson equation, and the Eigen implementations.
+#include <memory>
+
+#include <Eigen/Sparse>
+
+#include "isph/cases/case.hpp"
+
+namespace isph {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, std::int32_t>;
+using Vector = Eigen::VectorXd;
+
+struct SolveReport {
+  bool converged = false;
+  int iterations = 0;
+  double residual = 0.0;  // relative residual |b - A x| / |b|
+};
+
+class LinearSolver {
+ public:
+  virtual ~LinearSolver() = default;
+  // Solve A x = b to the relative tolerance, starting from the x given (warm start).
+  virtual SolveReport solve(const SparseMatrix& A, const Vector& b, Vector& x) = 0;
+};
+
+std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind, double tolerance, int max_iterations);
+
+}  // namespace isph

@@ -1,0 +1,28 @@
+#pragma once
+// Assembly of the pressure Poisson equation, Eq. (15), discretised by Eq. (20) with the pair density
+// 2 / (rho_i + rho_j) (notes §3). Images are not unknowns: their coefficient folds into the parent's
+// column, which makes dp/dn = 0 exact at the walls (rows sum to zero). The closed box leaves the system
+// singular, so the row of one pinned particle is replaced by p = 0 (notes §8). The matrix is stored as
+// A = -L so that its diagonal is positive.
+#include <cstdint>
+#include <vector>
+
+#include "isph/operators/operators.hpp"
+#include "isph/pressure/linear_solver.hpp"
+
+namespace isph {
+
+class PressureSystem {
+ public:
+  // Assemble A = -L(1/rho) in compressed rows, in parallel; `pinned` is the row replaced by p = 0.
+  void assemble(const Neighbourhood& nb, const Correction& c, const std::vector<double>& rho, double eta2,
+                std::int32_t pinned);
+  const SparseMatrix& matrix() const { return A_; }
+
+ private:
+  SparseMatrix A_;
+  std::vector<std::int32_t> row_count_, staged_col_;
+  std::vector<double> staged_val_;
+};
+
+}  // namespace isph

@@ -1,0 +1,148 @@
+#include "isph/stepping/run.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "isph/core/errors.hpp"
+#include "isph/core/timer.hpp"
+#include "isph/output/history_csv.hpp"
+#include "isph/output/summary_json.hpp"
+#include "isph/output/vtk_snapshots.hpp"
+#include "isph/stepping/simulation.hpp"
+
+namespace isph {
+
+void CrossingTracker::observe(double t_now, double y, double vy) {
+  if (!t && have_previous && y0 > height && y <= height) {
+    const double f = (y0 - height) / (y0 - y);
+    t = t0 + f * (t_now - t0);
+    v = v0 + f * (vy - v0);
+  }
+  have_previous = true;
+  t0 = t_now;
+  y0 = y;
+  v0 = vy;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void print_progress(const Simulation& sim, const StepRecord& r, double end_time, double wall) {
+  const double eta = r.t > 0.0 ? wall * (end_time - r.t) / r.t : 0.0;
+  std::fprintf(stderr, "\r  t = %7.3f / %g  step %6lld  dt %.4f (%s)  ppe %3d it  y = %7.4f  ETA %5.0f s   ",
+               r.t, end_time, static_cast<long long>(r.step), r.dt, r.dt_limit.c_str(), r.ppe_iterations,
+               r.bodies.empty() ? 0.0 : r.bodies[0].centre.y, eta);
+  (void)sim;
+}
+
+void print_phase_times(const PhaseTimes& t, double wall) {
+  std::fprintf(stderr,
+               "phase times [s]: neighbours %.2f, operators %.2f, assembly %.2f, solve %.2f, output %.2f, "
+               "total %.2f\n",
+               t.neighbours, t.operators, t.assembly, t.solve, t.output, wall);
+}
+
+void draw_plots(const std::filesystem::path& dir) {
+  const std::string script = ISPH_PLOT_SCRIPT;
+  if (!std::filesystem::exists(script) || !std::filesystem::exists("/usr/bin/python3")) {
+    std::fprintf(stderr, "isph: plots skipped (no %s or /usr/bin/python3)\n", script.c_str());
+    return;
+  }
+  const std::string command = fmt::format("/usr/bin/python3 '{}' '{}'", script, dir.string());
+  if (std::system(command.c_str()) != 0) std::fprintf(stderr, "isph: plotting failed: %s\n", command.c_str());
+}
+
+}  // namespace
+
+RunSummary run_case(const Case& c, const RunOptions& options) {
+  const auto start = Clock::now();
+  std::filesystem::create_directories(options.directory);
+  Simulation sim(c);
+  RunSummary summary;
+  summary.case_name = c.name;
+  summary.particles = static_cast<std::int64_t>(sim.particles().size());
+  for (const auto& b : sim.bodies()) summary.solid_particles += static_cast<std::int64_t>(b.members.size());
+  summary.resolution = c.numerics.resolution;
+
+  HistoryCsv history(options.directory / "history.csv", c.bodies.size());
+  std::optional<VtkSeries> snapshots;
+  PhaseTimes output_time;
+  if (c.output.snapshot_interval > 0.0) snapshots.emplace(options.directory);
+  double next_snapshot = 0.0;
+  CrossingTracker y6;
+  const Vec2 start_centre = sim.bodies().empty() ? Vec2{} : sim.bodies()[0].state.centre;
+  if (!sim.bodies().empty()) y6.observe(0.0, start_centre.y, 0.0);
+  bool lateral_open = true;
+  double ppe_iterations = 0.0, driving = 0.0;
+  auto last_progress = Clock::now();
+
+  auto write_snapshot = [&] {
+    ScopedTimer timer(output_time.output);
+    sim.normalise_pressure();
+    snapshots->write(sim.particles(), sim.time());
+  };
+  auto finish = [&](const std::string& status) {
+    summary.status = status;
+    summary.steps = sim.steps();
+    summary.end_time = sim.time();
+    summary.t_at_y6 = y6.t;
+    summary.uy_at_y6 = y6.v;
+    summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    summary.particle_steps_per_second =
+        summary.wall_seconds > 0.0 ? static_cast<double>(summary.particles * summary.steps) / summary.wall_seconds
+                                   : 0.0;
+    summary.ppe_iterations_mean = summary.steps > 0 ? ppe_iterations / static_cast<double>(summary.steps) : 0.0;
+    summary.driving_force_mean = summary.steps > 0 ? driving / static_cast<double>(summary.steps) : 0.0;
+    summary.times = sim.times();
+    summary.times.output = output_time.output;
+    write_summary_json(options.directory / "summary.json", summary);
+    if (options.progress) std::fputc('\n', stderr);
+    print_phase_times(summary.times, summary.wall_seconds);
+    if (c.output.plots) draw_plots(options.directory);
+  };
+
+  try {
+    if (snapshots) {
+      write_snapshot();
+      next_snapshot += c.output.snapshot_interval;
+    }
+    while (sim.time() < c.numerics.end_time - 1e-12 &&
+           (c.numerics.max_steps == 0 || sim.steps() < c.numerics.max_steps)) {
+      const StepRecord r = sim.advance();
+      {
+        ScopedTimer timer(output_time.output);
+        history.write(r);
+      }
+      ppe_iterations += r.ppe_iterations;
+      if (!r.bodies.empty()) {
+        const BodyState& b = r.bodies[0];
+        y6.observe(r.t, b.centre.y, b.velocity.y);
+        if (b.centre.y <= 1.0) lateral_open = false;
+        if (lateral_open) summary.max_lateral_drift = std::max(summary.max_lateral_drift, std::abs(b.centre.x - start_centre.x));
+        driving += sim.driving_force(0);
+      }
+      if (snapshots && sim.time() >= next_snapshot - 1e-9) {
+        write_snapshot();
+        while (next_snapshot <= sim.time() + 1e-9) next_snapshot += c.output.snapshot_interval;
+      }
+      if (options.progress && Clock::now() - last_progress > std::chrono::duration<double>(c.output.progress_interval)) {
+        print_progress(sim, r, c.numerics.end_time, std::chrono::duration<double>(Clock::now() - start).count());
+        last_progress = Clock::now();
+      }
+    }
+  } catch (const NumericalFailure& e) {
+    summary.failure = e.what();
+    if (snapshots) write_snapshot();
+    finish("failed");
+    throw;
+  }
+  finish("completed");
+  return summary;
+}
+
+}  // namespace isph

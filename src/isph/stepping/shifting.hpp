@@ -1,0 +1,28 @@
+#pragma once
+// Particle shifting after Xu et al. (2009), the delta r of Eq. (12) and (17) (notes §9):
+// dr_i = beta r0_i^2 u_max dt sum_j r_ij / |r_ij|^3, r0_i the mean distance to the neighbours in the
+// support. Applied to fluid particles; images and solid particles act as sources.
+#include "isph/operators/operators.hpp"
+
+namespace isph {
+
+inline Vec2 shifting_displacement(const Neighbourhood& nb, std::size_t i, double beta, double u_max, double dt) {
+  Vec2 push;
+  double distance_sum = 0.0;
+  int count = 0;
+  for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
+    const auto j = nb.list.index[k];
+    if (j == static_cast<std::int32_t>(i)) continue;
+    const Vec2 rij = nb.r_ij(i, j);
+    const double r = norm(rij);
+    if (r <= 0.0) continue;
+    push += (1.0 / (r * r * r)) * rij;
+    distance_sum += r;
+    ++count;
+  }
+  if (count == 0) return {};
+  const double r0 = distance_sum / count;
+  return (beta * r0 * r0 * u_max * dt) * push;
+}
+
+}  // namespace isph

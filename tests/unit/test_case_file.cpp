@@ -1,0 +1,335 @@
+// The case reader: shipped cases, defaults, --set overrides, and an InputError naming the key (and the line)
+// for each kind of bad input.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "isph/cases/case_file.hpp"
+
+namespace isph {
+namespace {
+
+// The message of the InputError that `action` throws; a test failure when it throws none.
+std::string error_of(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return "";
+}
+
+std::string error_of_text(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  return error_of([&] { read_case_string(text, overrides); });
+}
+
+void expect_contains(const std::string& message, const std::string& part) {
+  EXPECT_NE(message.find(part), std::string::npos) << "\"" << part << "\" not in: " << message;
+}
+
+// A valid case with a single default body; the tests below add to it.
+const std::string kOneBody = "[[bodies]]\n";
+
+// ---- Shipped cases
+
+struct PaperCase {
+  const char* name;
+  double viscosity_ratio;
+  Blending blending;
+  bool viscous_limit;
+};
+
+TEST(ShippedCases, PaperTable1CasesParseWithTheirViscosityRatioAndBlending) {
+  const std::vector<PaperCase> table1 = {
+      {"C1", 1, Blending::harmonic, false},       {"C3", 3, Blending::harmonic, false},
+      {"C10", 10, Blending::harmonic, false},     {"C30", 30, Blending::harmonic, false},
+      {"C100", 100, Blending::harmonic, false},   {"C300", 300, Blending::harmonic, false},
+      {"C1000", 1000, Blending::harmonic, false}, {"C100A", 100, Blending::arithmetic, true},
+  };
+  for (const PaperCase& expected : table1) {
+    SCOPED_TRACE(expected.name);
+    const Case c = read_case_file(std::string(ISPH_SOURCE_DIR "/cases/paper/") + expected.name + ".toml");
+    EXPECT_EQ(c.name, expected.name);
+    EXPECT_DOUBLE_EQ(c.domain.width, 8.0);
+    EXPECT_DOUBLE_EQ(c.domain.height, 24.0);
+    EXPECT_DOUBLE_EQ(c.fluid.reynolds, 39.1);
+    ASSERT_EQ(c.bodies.size(), 1u);
+    EXPECT_DOUBLE_EQ(c.bodies[0].diameter, 1.0);
+    EXPECT_DOUBLE_EQ(c.bodies[0].center.x, 4.0);
+    EXPECT_DOUBLE_EQ(c.bodies[0].center.y, 16.0);
+    EXPECT_DOUBLE_EQ(c.bodies[0].density_ratio, 1.25);
+    EXPECT_DOUBLE_EQ(c.bodies[0].viscosity_ratio, expected.viscosity_ratio);
+    EXPECT_EQ(c.numerics.viscosity_blending, expected.blending);
+    EXPECT_EQ(c.numerics.density_blending, expected.blending);
+    EXPECT_EQ(c.numerics.viscous_limit, expected.viscous_limit);
+    EXPECT_DOUBLE_EQ(c.numerics.resolution, 18.0);
+    EXPECT_DOUBLE_EQ(c.numerics.end_time, 40.0);
+  }
+}
+
+TEST(ShippedCases, ExamplesParse) {
+  const Case drafting = read_case_file(ISPH_SOURCE_DIR "/cases/examples/two_disks_drafting.toml");
+  EXPECT_EQ(drafting.bodies.size(), 2u);
+  EXPECT_DOUBLE_EQ(drafting.bodies[0].density_ratio, 1.5);
+  EXPECT_NEAR(drafting.fluid.reynolds, 391.5, 0.1);
+  const Case rest = read_case_file(ISPH_SOURCE_DIR "/cases/examples/lattice_rest.toml");
+  EXPECT_EQ(rest.numerics.layout, Layout::lattice);
+  EXPECT_DOUBLE_EQ(rest.bodies.at(0).density_ratio, 1.0);
+}
+
+// ---- Defaults
+
+TEST(CaseFile, OmittedKeysTakeTheDefaultsOfCaseHpp) {
+  const Case c = read_case_string(kOneBody, {}, "minimal");
+  const Case defaults;
+  const BodyConfig body;
+  EXPECT_EQ(c.name, "minimal");
+  EXPECT_EQ(c.domain.width, defaults.domain.width);
+  EXPECT_EQ(c.domain.height, defaults.domain.height);
+  EXPECT_EQ(c.fluid.reynolds, defaults.fluid.reynolds);
+  ASSERT_EQ(c.bodies.size(), 1u);
+  EXPECT_EQ(c.bodies[0].shape, body.shape);
+  EXPECT_EQ(c.bodies[0].viscosity_ratio, body.viscosity_ratio);
+  EXPECT_EQ(c.bodies[0].center.y, body.center.y);
+  EXPECT_EQ(c.numerics.resolution, defaults.numerics.resolution);
+  EXPECT_EQ(c.numerics.kernel, defaults.numerics.kernel);
+  EXPECT_EQ(c.numerics.colour_kernel, defaults.numerics.colour_kernel);
+  EXPECT_EQ(c.numerics.ppe_solver, defaults.numerics.ppe_solver);
+  EXPECT_EQ(c.numerics.ppe_max_iterations, defaults.numerics.ppe_max_iterations);
+  EXPECT_EQ(c.numerics.viscous_limit, defaults.numerics.viscous_limit);
+  EXPECT_EQ(c.output.snapshot_interval, defaults.output.snapshot_interval);
+  EXPECT_EQ(c.output.plots, defaults.output.plots);
+}
+
+TEST(CaseFile, IntegersAreAcceptedWhereNumbersAreExpected) {
+  const Case c = read_case_string("[fluid]\nreynolds = 40\n[[bodies]]\ncenter = [4, 12]\n");
+  EXPECT_DOUBLE_EQ(c.fluid.reynolds, 40.0);
+  EXPECT_DOUBLE_EQ(c.bodies[0].center.y, 12.0);
+}
+
+TEST(CaseFile, BlendingSetsBothAndASpecificKeyWins) {
+  const Case c =
+      read_case_string(kOneBody + "[numerics]\nblending = \"arithmetic\"\ndensity_blending = \"harmonic\"\n");
+  EXPECT_EQ(c.numerics.viscosity_blending, Blending::arithmetic);
+  EXPECT_EQ(c.numerics.density_blending, Blending::harmonic);
+}
+
+TEST(CaseFile, GivenBodiesAreReadInOrder) {
+  const Case c = read_case_string("[[bodies]]\ncenter = [4.0, 18.0]\n[[bodies]]\ncenter = [4.0, 16.5]\n");
+  ASSERT_EQ(c.bodies.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.bodies[0].center.y, 18.0);
+  EXPECT_DOUBLE_EQ(c.bodies[1].center.y, 16.5);
+}
+
+// ---- Overrides (--set)
+
+TEST(CaseOverrides, NumberIntoAFileKey) {
+  const Case c = read_case_file(ISPH_SOURCE_DIR "/cases/paper/C100.toml", {"numerics.resolution=10"});
+  EXPECT_DOUBLE_EQ(c.numerics.resolution, 10.0);
+}
+
+TEST(CaseOverrides, BodyDensityAndCentreArray) {
+  const Case c = read_case_file(ISPH_SOURCE_DIR "/cases/paper/C100.toml",
+                                {"bodies.0.density_ratio=1.0", "bodies.0.center=[3.0, 16.0]"});
+  EXPECT_DOUBLE_EQ(c.bodies[0].density_ratio, 1.0);
+  EXPECT_DOUBLE_EQ(c.bodies[0].center.x, 3.0);
+  EXPECT_DOUBLE_EQ(c.bodies[0].center.y, 16.0);
+}
+
+TEST(CaseOverrides, QuotedAndBareWordStrings) {
+  EXPECT_EQ(read_case_string(kOneBody, {"numerics.kernel=\"cubic\""}).numerics.kernel, KernelKind::cubic);
+  EXPECT_EQ(read_case_string(kOneBody, {"numerics.kernel=cubic"}).numerics.kernel, KernelKind::cubic);
+  EXPECT_EQ(read_case_string(kOneBody, {" numerics.layout = lattice "}).numerics.layout, Layout::lattice);
+}
+
+TEST(CaseOverrides, BlendingOverrideReplacesBothSpecificKeysOfTheFile) {
+  const Case c = read_case_string(kOneBody + "[numerics]\nviscosity_blending = \"harmonic\"\n",
+                                  {"numerics.blending=arithmetic"});
+  EXPECT_EQ(c.numerics.viscosity_blending, Blending::arithmetic);
+  EXPECT_EQ(c.numerics.density_blending, Blending::arithmetic);
+}
+
+TEST(CaseOverrides, MissingSectionIsCreatedAndIndexNAppendsABody) {
+  const Case c = read_case_string(kOneBody, {"output.plots=false", "bodies.1.center=[4.0, 10.0]"});
+  EXPECT_FALSE(c.output.plots);
+  ASSERT_EQ(c.bodies.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.bodies[1].center.y, 10.0);
+  EXPECT_DOUBLE_EQ(c.bodies[1].diameter, BodyConfig{}.diameter);
+}
+
+TEST(CaseOverrides, BadSyntaxNamesTheKey) {
+  const std::string message = error_of_text(kOneBody, {"numerics.resolution"});
+  expect_contains(message, "numerics.resolution");
+  expect_contains(message, "key=value");
+  expect_contains(error_of_text(kOneBody, {"numerics..resolution=4"}), "numerics..resolution");
+}
+
+TEST(CaseOverrides, UnknownKeyIsAnErrorFromSet) {
+  const std::string message = error_of_text(kOneBody, {"numerics.resolutoin=10"});
+  expect_contains(message, "unknown key \"numerics.resolutoin\"");
+  expect_contains(message, "(from --set)");
+}
+
+TEST(CaseOverrides, ValuesPassTheSameChecks) {
+  const std::string range = error_of_text(kOneBody, {"numerics.resolution=3"});
+  expect_contains(range, "numerics.resolution");
+  expect_contains(range, "(from --set)");
+  expect_contains(error_of_text(kOneBody, {"numerics.resolution=ten"}),
+                  "numerics.resolution must be a number");
+  expect_contains(error_of_text(kOneBody, {"bodies.5.diameter=1"}), "bodies.5.diameter");
+}
+
+// ---- Bad input: an InputError naming the key and the line
+
+TEST(CaseFileErrors, UnknownKey) {
+  const std::string message = error_of_text("[[bodies]]\n\n[numerics]\nresolutoin = 10\n");
+  expect_contains(message, "case:4:");
+  expect_contains(message, "unknown key \"numerics.resolutoin\"");
+  expect_contains(message, "did you mean \"resolution\"");
+  expect_contains(error_of_text("[[bodies]]\ncentre = [4, 16]\n"), "case:2: unknown key \"bodies.0.centre\"");
+  expect_contains(error_of_text(kOneBody + "[numerix]\n"), "unknown section \"[numerix]\"");
+}
+
+TEST(CaseFileErrors, WrongType) {
+  const std::string message = error_of_text("[fluid]\nreynolds = \"high\"\n" + kOneBody);
+  expect_contains(message, "case:2:");
+  expect_contains(message, "fluid.reynolds must be a number, not a string");
+  expect_contains(error_of_text(kOneBody + "[numerics]\nppe_max_iterations = 10.5\n"),
+                  "numerics.ppe_max_iterations must be an integer");
+  expect_contains(error_of_text(kOneBody + "[output]\nplots = \"yes\"\n"),
+                  "output.plots must be true or false");
+  expect_contains(error_of_text("[[bodies]]\ncenter = [1, 2, 3]\n"), "bodies.0.center must be [x, y]");
+  expect_contains(error_of_text("[bodies]\ndiameter = 1\n"), "[[bodies]]");
+}
+
+TEST(CaseFileErrors, NegativeViscosityRatio) {
+  const std::string message = error_of_text("[[bodies]]\nviscosity_ratio = -1.0\n");
+  expect_contains(message, "case:2:");
+  expect_contains(message, "bodies.0.viscosity_ratio");
+  expect_contains(message, "viscosity");
+  expect_contains(error_of_text("[[bodies]]\nviscosity_ratio = 0\n"), "bodies.0.viscosity_ratio");
+}
+
+TEST(CaseFileErrors, ZeroReynoldsNumber) {
+  const std::string message = error_of_text(kOneBody + "[fluid]\nreynolds = 0.0\n");
+  expect_contains(message, "case:3:");
+  expect_contains(message, "fluid.reynolds");
+}
+
+TEST(CaseFileErrors, ResolutionBelowFour) {
+  const std::string message = error_of_text(kOneBody + "[numerics]\nresolution = 3\n");
+  expect_contains(message, "case:3:");
+  expect_contains(message, "numerics.resolution = 3 is out of range: it must be >= 4");
+}
+
+TEST(CaseFileErrors, OtherRanges) {
+  expect_contains(error_of_text(kOneBody + "[numerics]\ncfl = 1.5\n"), "numerics.cfl");
+  expect_contains(error_of_text(kOneBody + "[numerics]\nh_over_dx = 0.5\n"), "numerics.h_over_dx");
+  expect_contains(error_of_text(kOneBody + "[numerics]\nppe_tolerance = 1\n"), "numerics.ppe_tolerance");
+  expect_contains(error_of_text(kOneBody + "[numerics]\ndt_min = 0.2\n"), "numerics.dt_min");
+  expect_contains(error_of_text(kOneBody + "[numerics]\nring_offset = 1.0\n"), "numerics.ring_offset");
+  expect_contains(error_of_text(kOneBody + "[domain]\nwidth = inf\n"),
+                  "domain.width must be a finite number");
+}
+
+TEST(CaseFileErrors, BodyOutsideTheBox) {
+  const std::string message = error_of_text("[[bodies]]\ncenter = [9.0, 16.0]\n");
+  expect_contains(message, "case:2:");
+  expect_contains(message, "bodies.0.center");
+  expect_contains(message, "outside the box");
+}
+
+TEST(CaseFileErrors, BodyTouchingOrTooCloseToAWall) {
+  const std::string touching = error_of_text("[[bodies]]\ncenter = [0.5, 16.0]\n");
+  expect_contains(touching, "case:2:");
+  expect_contains(touching, "bodies.0.center");
+  expect_contains(touching, "touches a wall");
+  expect_contains(error_of_text("[[bodies]]\ncenter = [4.0, 23.46]\n"), "closer than one particle spacing");
+  // Exactly one dx = 0.1 to spare is enough.
+  EXPECT_NO_THROW(read_case_string("[[bodies]]\ncenter = [0.6, 16.0]\n[numerics]\nresolution = 10\n"));
+}
+
+TEST(CaseFileErrors, OverlappingBodies) {
+  const std::string message =
+      error_of_text("[[bodies]]\ncenter = [4.0, 16.0]\n[[bodies]]\ncenter = [4.0, 16.5]\n");
+  expect_contains(message, "case:4:");
+  expect_contains(message, "bodies.1.center");
+  expect_contains(message, "overlaps body 0");
+}
+
+TEST(CaseFileErrors, NoBody) { expect_contains(error_of_text("[fluid]\nreynolds = 39.1\n"), "bodies"); }
+
+TEST(CaseFileErrors, MissingFile) {
+  const std::string message = error_of([] { read_case_file("no/such/case.toml"); });
+  expect_contains(message, "cannot open case file \"no/such/case.toml\"");
+}
+
+TEST(CaseFileErrors, MalformedToml) {
+  const std::string message = error_of_text("[[bodies]]\n[fluid\nreynolds = 1\n");
+  expect_contains(message, "case:2:");
+  expect_contains(message, "malformed TOML");
+}
+
+TEST(CaseFileErrors, UnknownKernelName) {
+  const std::string message = error_of_text(kOneBody + "[numerics]\nkernel = \"quintik\"\n");
+  expect_contains(message, "case:3:");
+  expect_contains(message, "numerics.kernel");
+  expect_contains(message, "\"quintic\", \"cubic\", \"wendland\"");
+  expect_contains(error_of_text("[[bodies]]\nshape = \"square\"\n"), "bodies.0.shape");
+}
+
+TEST(Validate, ProgrammaticCasesAreCheckedToo) {
+  Case c;
+  expect_contains(error_of([&] { validate(c); }), "bodies");
+  c.bodies.emplace_back();
+  EXPECT_NO_THROW(validate(c));
+  c.bodies[0].shape = "square";
+  expect_contains(error_of([&] { validate(c); }), "bodies.0.shape");
+  c.bodies[0].shape = "disk";
+  c.numerics.max_velocity = 0;
+  expect_contains(error_of([&] { validate(c); }), "numerics.max_velocity");
+}
+
+// ---- The key listing and the docs
+
+TEST(KeyListing, EveryKeyIsListedAndDocumented) {
+  const std::string listing = describe_keys();
+  std::ifstream in(ISPH_SOURCE_DIR "/docs/case-file.md");
+  ASSERT_TRUE(in) << "docs/case-file.md is missing";
+  std::stringstream docs;
+  docs << in.rdbuf();
+  const std::vector<std::string> names = key_names();
+  for (const std::string& name : names) {
+    expect_contains(listing, name);
+    expect_contains(docs.str(), "`" + name + "`");
+  }
+  expect_contains(listing, "numerics.kernel = \"quintic\"");
+}
+
+// The quoted names of a listing line such as `one of "rings", "lattice": initial particle layout`.
+std::vector<std::string> variant_names(const std::string& line) {
+  std::vector<std::string> names;
+  const auto start = line.find("one of ");
+  if (start == std::string::npos) return names;
+  std::istringstream list(line.substr(start + 7, line.find(':', start) - start - 7));
+  for (std::string name; std::getline(list, name, ',');) names.push_back(name.substr(name.find('"')));
+  return names;
+}
+
+TEST(KeyListing, EveryVariantNameIsDocumented) {
+  std::ifstream in(ISPH_SOURCE_DIR "/docs/case-file.md");
+  std::stringstream docs;
+  docs << in.rdbuf();
+  std::istringstream listing(describe_keys());
+  for (std::string line; std::getline(listing, line);)
+    for (const std::string& name : variant_names(line))
+      expect_contains(docs.str(), std::string("`").append(name) + '`');
+}
+
+}  // namespace
+}  // namespace isph
