@@ -1,0 +1,26 @@
+# Thin wrapper over CMake presets; see README.md.
+JOBS ?= $(shell nproc)
+DEMO_DIR ?= results/demo
+DEMO_RESOLUTION ?= 8
+
+.PHONY: deps build test demo clean
+
+deps:
+	@bash tools/install-deps.sh
+
+build: deps
+	@cmake --preset release >/dev/null
+	@cmake --build build --target isph -j $(JOBS)
+
+test: deps
+	@cmake --preset release >/dev/null
+	@cmake --build build -j $(JOBS)
+	@ctest --test-dir build --output-on-failure -j $(JOBS)
+
+demo: build
+	./build/isph run cases/paper/C100.toml --out $(DEMO_DIR) \
+	    --set numerics.resolution=$(DEMO_RESOLUTION) --set numerics.end_time=40
+	@/usr/bin/python3 tools/table2.py C100=$(DEMO_DIR)
+
+clean:
+	rm -rf build build-debug build-asan
