@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   run->add_option("case", case_path, "case file (TOML)")->required();
   run->add_option("--out", out_dir, "output directory (default results/<case name>)");
   run->add_option("--set", overrides, "override a case key, e.g. --set numerics.resolution=10")->take_all();
-  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
 
   auto* check = app.add_subcommand("check", "read and validate a case file, then exit");
   check->add_option("case", case_path, "case file (TOML)")->required();

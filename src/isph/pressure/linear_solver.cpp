@@ -1,6 +1,7 @@
 #include "isph/pressure/linear_solver.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
+#include <limits>
 
 #include "isph/pressure/hypre_solver.hpp"
 
@@ -17,7 +18,7 @@ class EigenBiCGSTAB final : public LinearSolver {
   }
   SolveReport solve(const SparseMatrix& A, const Vector& b, Vector& x) override {
     solver_.compute(A);
-    if (solver_.info() != Eigen::Success) return {};
+    if (solver_.info() != Eigen::Success) return {false, 0, std::numeric_limits<double>::quiet_NaN()};
     x = solver_.solveWithGuess(b, x);
     const double bnorm = b.norm();
     const double residual = bnorm > 0.0 ? (b - A * x).norm() / bnorm : 0.0;

@@ -81,7 +81,10 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
   double ppe_iterations = 0.0, driving = 0.0;
   auto last_progress = Clock::now();
 
+  double last_snapshot = -1.0;
   auto write_snapshot = [&] {
+    if (sim.time() == last_snapshot) return;  // a failure right after a snapshot adds none
+    last_snapshot = sim.time();
     ScopedTimer timer(output_time.output);
     sim.normalise_pressure();
     snapshots->write(sim.particles(), sim.time());

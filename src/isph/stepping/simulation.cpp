@@ -209,10 +209,6 @@ std::int64_t Simulation::move(double dt) {
     s.centre += (0.5 * dt) * (before.velocity + s.velocity);
     s.theta += 0.5 * dt * (before.omega + s.omega);
     place_rigidly(bodies_[b], p);
-    for (auto j : bodies_[b].members)
-      if (!walls_->inside(p.position[j], 0.0))
-        throw NumericalFailure(fmt::format("body {} reached a wall at t = {:.4f} (centre {:.4f}, {:.4f})", b,
-                                           t_ + dt, s.centre.x, s.centre.y));
   }
   p.velocity.swap(u_new_);
   return reflected;
@@ -220,43 +216,50 @@ std::int64_t Simulation::move(double dt) {
 
 StepRecord Simulation::advance() {
   const auto& num = config_.numerics;
+  const std::size_t n = particles_.size();
+  auto fail = [this](const std::string& cause) {
+    throw NumericalFailure(fmt::format("step {} at t = {:.6g}: {}", step_ + 1, t_, cause));
+  };
+  auto largest_speed = [n](const std::vector<Vec2>& u) {
+    return max_over(n, [&](std::size_t i) { return norm(u[i]); });
+  };
   if (step_ % num.reorder_interval == 0) reorder_by_cell();
   find_neighbours();
   update_phases();
-  const TimeStep dt = time_step();
-  if (!(dt.dt >= num.dt_min))
-    throw NumericalFailure(fmt::format("step {} at t = {:.6g}: time step {:.3g} below dt_min (limit {})", step_,
-                                       t_, dt.dt, dt.limit));
-  const double u_max = max_over(particles_.size(), [&](std::size_t i) { return norm(particles_.velocity[i]); });
+  TimeStep dt = time_step();
+  if (!(dt.dt >= num.dt_min)) fail(fmt::format("time step {:.3g} below dt_min (limit {})", dt.dt, dt.limit));
+  if (t_ + dt.dt > num.end_time && num.end_time > t_) dt = {num.end_time - t_, "end_time"};
+  const double u_max = largest_speed(particles_.velocity);
   {
     ScopedTimer timer(times_.operators);
     const Neighbourhood nb = neighbourhood();
-    for_each_particle(particles_.size(), [&](std::size_t i) {
+    for_each_particle(n, [&](std::size_t i) {
       shift_[i] = particles_.is_solid(i) ? Vec2{} : shifting_displacement(nb, i, num.shifting, u_max, dt.dt);
     });
   }
   for (std::size_t b = 0; b < bodies_.size(); ++b) bodies_before_[b] = bodies_[b].state;
 
   predict(dt.dt);
+  if (!std::isfinite(largest_speed(u_star_))) fail("the velocity is not finite (NaN) after the viscous predictor");
   StepRecord record;
   const SolveReport solve = solve_pressure(dt.dt, record.divergence_max);
   if (!solve.converged)
-    throw NumericalFailure(fmt::format(
-        "step {} at t = {:.6g}: the pressure solve did not converge ({} iterations, relative residual {:.3g}, "
-        "tolerance {:.3g})",
-        step_, t_, solve.iterations, solve.residual, num.ppe_tolerance));
+    fail(fmt::format("the pressure solve did not converge ({} iterations, relative residual {:.3g}, tolerance {:.3g})",
+                     solve.iterations, solve.residual, num.ppe_tolerance));
   correct(dt.dt);
+  const double u_max_new = largest_speed(u_new_);
+  if (!std::isfinite(u_max_new)) fail("the velocity is not finite (NaN)");
+  if (u_max_new > num.max_velocity)
+    fail(fmt::format("runaway velocity, u_max = {:.4g} > max_velocity = {:.4g}", u_max_new, num.max_velocity));
   record.wall_reflections = move(dt.dt);
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    for (auto j : bodies_[b].members)
+      if (!walls_->inside(particles_.position[j], 0.0))
+        fail(fmt::format("body {} reached a wall (centre {:.4f}, {:.4f})", b, bodies_[b].state.centre.x,
+                         bodies_[b].state.centre.y));
 
   t_ += dt.dt;
   ++step_;
-  const double u_max_new = max_over(particles_.size(), [&](std::size_t i) { return norm(particles_.velocity[i]); });
-  if (!std::isfinite(u_max_new))
-    throw NumericalFailure(fmt::format("step {} at t = {:.6g}: the velocity is not finite (NaN)", step_, t_));
-  if (u_max_new > num.max_velocity)
-    throw NumericalFailure(fmt::format("step {} at t = {:.6g}: runaway velocity, u_max = {:.4g} > max_velocity = {:.4g}",
-                                       step_, t_, u_max_new, num.max_velocity));
-
   record.step = step_;
   record.t = t_;
   record.dt = dt.dt;
@@ -264,7 +267,7 @@ StepRecord Simulation::advance() {
   record.u_max = u_max_new;
   record.ppe_iterations = solve.iterations;
   record.ppe_residual = solve.residual;
-  record.psi_min = min_over(particles_.size(), [&](std::size_t i) { return particles_.number_density[i]; });
+  record.psi_min = min_over(n, [&](std::size_t i) { return particles_.number_density[i]; });
   for (const auto& b : bodies_) record.bodies.push_back(b.state);
   return record;
 }

@@ -1,0 +1,66 @@
+// The one long run: C100 at d/dx = 8 settles to y = 6 and lands inside the band of notes §10b.
+// Reference (an independent implementation, same scheme): t = 33.10, u_y = -0.349 at y = 6, lateral drift
+// below 0.02. The notes treat a departure of more than about 1% in u_y or 0.5 in t as a bug; here
+// |u_y / -0.349 - 1| < 1.5%, |t - 33.10| < 0.5 and max_lateral_drift < 0.05. Takes a few minutes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "run_support.hpp"
+
+namespace isph::runs {
+namespace {
+
+constexpr double reference_t = 33.10;
+constexpr double reference_uy = -0.349;
+
+TEST(SettlingDisk, C100AtResolution8MatchesTheReference) {
+  TempDir scratch("settling");
+  const fs::path out = scratch / "out";
+  const RunResult r = run_isph(quiet_run_args(source_dir() / "cases/paper/C100.toml", out,
+                                              {"numerics.resolution=8", "numerics.end_time=34"}),
+                               scratch.path());
+  RecordProperty("seconds", std::to_string(r.seconds));
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const std::string summary = read_file(out / "summary.json");
+  ASSERT_EQ(json_string(summary, "status"), "completed") << summary;
+
+  const auto t6 = json_number(summary, "t_at_y6");
+  const auto uy6 = json_number(summary, "uy_at_y6");
+  const auto drift = json_number(summary, "max_lateral_drift");
+  ASSERT_TRUE(t6.has_value()) << "the disk never reached y = 6 by t = 34: " << summary;
+  ASSERT_TRUE(uy6.has_value()) << summary;
+  ASSERT_TRUE(drift.has_value()) << summary;
+  RecordProperty("t_at_y6", std::to_string(*t6));
+  RecordProperty("uy_at_y6", std::to_string(*uy6));
+  RecordProperty("max_lateral_drift", std::to_string(*drift));
+  std::printf("C100 d/dx = 8: t(y=6) = %.4f (ref %.2f), u_y(y=6) = %.5f (ref %.3f), drift %.4g, %.0f s\n", *t6,
+              reference_t, *uy6, reference_uy, *drift, r.seconds);
+
+  EXPECT_LT(std::abs(*t6 - reference_t), 0.5) << summary;
+  EXPECT_LT(std::abs(*uy6 / reference_uy - 1.0), 0.015) << summary;
+  EXPECT_LT(*drift, 0.05) << summary;
+
+  // The history agrees with the summary: the disk passes y = 6 between two recorded rows.
+  const Csv history = read_csv(out / "history.csv");
+  ASSERT_FALSE(history.rows.empty());
+  EXPECT_TRUE(history_rows_finite(history));
+  const int t_col = history.column("t"), y_col = history.column("y0");
+  ASSERT_GE(t_col, 0);
+  ASSERT_GE(y_col, 0);
+  bool crossed = false;
+  for (std::size_t k = 1; k < history.rows.size() && !crossed; ++k) {
+    const double y_before = std::stod(history.rows[k - 1][y_col]), y_after = std::stod(history.rows[k][y_col]);
+    if (y_before > 6.0 && y_after <= 6.0) {
+      crossed = true;
+      EXPECT_GE(*t6, std::stod(history.rows[k - 1][t_col]) - 1e-9);
+      EXPECT_LE(*t6, std::stod(history.rows[k][t_col]) + 1e-9);
+    }
+  }
+  EXPECT_TRUE(crossed) << "history.csv never shows y0 passing 6";
+}
+
+}  // namespace
+}  // namespace isph::runs

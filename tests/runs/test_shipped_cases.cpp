@@ -1,0 +1,106 @@
+// Every shipped case file (cases/paper/*.toml, cases/examples/*.toml, found by listing the directories, so a
+// new file is covered without touching this test) runs three steps at a coarse resolution through the isph
+// command: exit 0, summary "completed" with 3 steps, and a history of three rows of finite numbers.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "run_support.hpp"
+
+namespace isph::runs {
+namespace {
+
+constexpr int steps = 3;
+constexpr int coarse_resolution = 6;
+
+std::vector<fs::path> shipped_cases() {
+  std::vector<fs::path> all;
+  for (const char* dir : {"cases/paper", "cases/examples"}) {
+    auto files = case_files(source_dir() / dir);
+    all.insert(all.end(), files.begin(), files.end());
+  }
+  return all;
+}
+
+std::string case_test_name(const ::testing::TestParamInfo<fs::path>& info) {
+  std::string name = info.param.parent_path().filename().string() + "_" + info.param.stem().string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
+
+TEST(ShippedCases, DirectoriesHoldTheCases) {
+  // The eight cases of the paper's Table 1 at least, and some example.
+  const auto paper = case_files(source_dir() / "cases/paper");
+  EXPECT_GE(paper.size(), 8u);
+  for (const char* name : {"C1", "C3", "C10", "C30", "C100", "C300", "C1000", "C100A"})
+    EXPECT_TRUE(fs::exists(source_dir() / "cases/paper" / (std::string(name) + ".toml"))) << name;
+  EXPECT_FALSE(case_files(source_dir() / "cases/examples").empty());
+}
+
+class ShippedCase : public ::testing::TestWithParam<fs::path> {};
+
+TEST_P(ShippedCase, ChecksAsValid) {
+  TempDir scratch("check");
+  const RunResult r = run_isph({"check", GetParam().string()}, scratch.path());
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_NE(r.out.find("valid"), std::string::npos) << r;
+}
+
+TEST_P(ShippedCase, RunsThreeCoarseSteps) {
+  TempDir scratch("shipped");
+  const fs::path out = scratch / "out";
+  const RunResult r = run_isph(quiet_run_args(GetParam(), out,
+                                              {"numerics.resolution=" + std::to_string(coarse_resolution),
+                                               "numerics.max_steps=" + std::to_string(steps)}),
+                               scratch.path());
+  RecordProperty("seconds", std::to_string(r.seconds));
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_TRUE(r.isph_lines().empty()) << "a successful run printed an error:\n" << r;
+
+  ASSERT_TRUE(fs::exists(out / "summary.json")) << r;
+  const std::string summary = read_file(out / "summary.json");
+  EXPECT_EQ(json_string(summary, "status"), "completed") << summary;
+  EXPECT_EQ(json_raw(summary, "failure"), "null") << summary;
+  EXPECT_EQ(json_number(summary, "steps"), steps) << summary;
+  EXPECT_EQ(json_number(summary, "resolution"), coarse_resolution) << summary;
+  EXPECT_EQ(json_string(summary, "case"), GetParam().stem().string()) << summary;
+  const auto particles = json_number(summary, "particles");
+  const auto solid = json_number(summary, "solid_particles");
+  ASSERT_TRUE(particles && solid) << summary;
+  EXPECT_GT(*particles, 0);
+  EXPECT_GT(*solid, 0);
+  EXPECT_LT(*solid, *particles);
+  const auto end_time = json_number(summary, "end_time");
+  ASSERT_TRUE(end_time) << summary;
+  EXPECT_GT(*end_time, 0.0);
+
+  // Nothing but what was asked for.
+  EXPECT_FALSE(fs::exists(out / "plots")) << "output.plots=false still drew plots";
+  EXPECT_FALSE(fs::exists(out / "particles.pvd")) << "output.snapshot_interval=0 still wrote snapshots";
+
+  const Csv history = read_csv(out / "history.csv");
+  ASSERT_GE(history.header.size(), history_base_header().size());
+  EXPECT_TRUE(std::equal(history_base_header().begin(), history_base_header().end(), history.header.begin()))
+      << read_file(out / "history.csv");
+  // Six columns per body: x, y, u, v, omega, theta.
+  EXPECT_EQ((history.header.size() - 10) % 6, 0u);
+  ASSERT_EQ(history.rows.size(), static_cast<std::size_t>(steps)) << read_file(out / "history.csv");
+  EXPECT_TRUE(history_rows_finite(history)) << read_file(out / "history.csv");
+  for (int k = 0; k < steps; ++k) EXPECT_EQ(history.rows[k][0], std::to_string(k + 1));
+  // The time column increases and the last time is the summary's end time.
+  double previous = 0.0;
+  for (const auto& row : history.rows) {
+    const double t = std::stod(row[1]);
+    EXPECT_GT(t, previous);
+    previous = t;
+  }
+  EXPECT_NEAR(previous, *end_time, 1e-6 * std::max(1.0, *end_time));
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, ShippedCase, ::testing::ValuesIn(shipped_cases()), case_test_name);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ShippedCase);
+
+}  // namespace
+}  // namespace isph::runs

@@ -1,0 +1,134 @@
+#pragma once
+// Shared helpers of the unit tests: a cloud of points in a mirrored box with its neighbour lists, number
+// density and corrective tensors, assembled as Simulation::find_neighbours / update_phases do; small cases;
+// fields sampled at the particles.
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "isph/boundaries/points.hpp"
+#include "isph/boundaries/walls.hpp"
+#include "isph/cases/case.hpp"
+#include "isph/kernels/kernels.hpp"
+#include "isph/neighbours/cell_grid.hpp"
+#include "isph/neighbours/neighbour_list.hpp"
+#include "isph/operators/operators.hpp"
+#include "isph/particles/layout.hpp"
+
+namespace isph::test {
+
+// Real points followed by their wall images: parent = self, S = 1, R = I for the real ones.
+inline Points real_points(const std::vector<Vec2>& positions) {
+  Points p;
+  p.n_real = positions.size();
+  p.position = positions;
+  p.parent.resize(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) p.parent[i] = static_cast<std::int32_t>(i);
+  p.reflect.assign(positions.size(), Vec2{1.0, 1.0});
+  p.velocity_sign.assign(positions.size(), 1.0);
+  return p;
+}
+
+// The grid Simulation uses: the box grown by one support on every side (where the images lie).
+inline void reset_grid(CellGrid& grid, double width, double height, double support) {
+  grid.reset({-support, -support}, {width + support, height + support}, support);
+}
+
+// Particles in the box [0, width] x [0, height] with mirror images, neighbours (quintic by default, colour
+// kernel cubic), psi_i = sum_j W_ij and the correction: the configuration every operator of a step sees.
+struct Cloud {
+  Cloud(const std::vector<Vec2>& positions, double width, double height, double h,
+        KernelKind kind = KernelKind::quintic, double det_min = 0.05)
+      : box(width, height), kernel(kind, h), colour(KernelKind::cubic, h), points(real_points(positions)) {
+    box.add_images(points, kernel.support());
+    reset_grid(grid, width, height, kernel.support());
+    list.build(points, kernel, colour, grid);
+    psi.assign(points.n_real, 0.0);
+    for (std::size_t i = 0; i < points.n_real; ++i)
+      for (auto k = list.begin(i); k < list.end(i); ++k) psi[i] += list.W[k];
+    compute_correction(nb(), det_min, correction);
+  }
+  Cloud(const Cloud&) = delete;
+  Cloud& operator=(const Cloud&) = delete;
+
+  Neighbourhood nb() const { return {list, points, psi}; }
+  std::size_t size() const { return points.n_real; }
+  double support() const { return kernel.support(); }
+  // Distance from real particle i to the nearest wall.
+  double wall_distance(std::size_t i) const {
+    const Vec2 p = points.position[i];
+    return std::min({p.x, box.width() - p.x, p.y, box.height() - p.y});
+  }
+  // Particles whose support holds no image: a full support of real particles.
+  std::vector<std::size_t> interior() const {
+    return select([&](std::size_t i) { return wall_distance(i) >= support(); });
+  }
+  std::vector<std::size_t> select(const std::function<bool(std::size_t)>& keep) const {
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < size(); ++i)
+      if (keep(i)) out.push_back(i);
+    return out;
+  }
+
+  MirrorBox box;
+  Kernel kernel, colour;
+  Points points;
+  CellGrid grid;
+  NeighbourList list;
+  std::vector<double> psi;
+  Correction correction;
+};
+
+// A case with a box of width x height, `resolution` particles per unit length, the given layout and (for
+// rings, whose centre it is) an optional disk.
+inline Case box_case(double width, double height, double resolution, Layout layout,
+                     std::optional<BodyConfig> body = std::nullopt) {
+  Case c;
+  c.domain.width = width;
+  c.domain.height = height;
+  c.numerics.resolution = resolution;
+  c.numerics.layout = layout;
+  if (body) c.bodies.push_back(*body);
+  return c;
+}
+
+inline BodyConfig disk(Vec2 centre, double diameter, double density_ratio = 1.25) {
+  BodyConfig b;
+  b.center = centre;
+  b.diameter = diameter;
+  b.density_ratio = density_ratio;
+  return b;
+}
+
+inline std::vector<Vec2> layout_positions(const Case& c) { return make_layout(c).position; }
+
+// A scalar or vector field sampled at the real particles.
+template <class F>
+auto sample(const std::vector<Vec2>& positions, F&& f) {
+  std::vector<decltype(f(Vec2{}))> out;
+  out.reserve(positions.size());
+  for (const Vec2& p : positions) out.push_back(f(p));
+  return out;
+}
+template <class F>
+auto sample(const Points& points, F&& f) {
+  return sample(std::vector<Vec2>(points.position.begin(), points.position.begin() + points.n_real), f);
+}
+
+// Uniformly random points in [lo, hi] from a fixed seed.
+inline std::vector<Vec2> random_points(std::size_t n, Vec2 lo, Vec2 hi, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> ux(lo.x, hi.x), uy(lo.y, hi.y);
+  std::vector<Vec2> out(n);
+  for (auto& p : out) p = {ux(gen), uy(gen)};
+  return out;
+}
+
+inline double max_abs_entry(const Mat2& m) {
+  return std::max({std::abs(m.xx), std::abs(m.xy), std::abs(m.yx), std::abs(m.yy)});
+}
+
+}  // namespace isph::test

@@ -1,0 +1,178 @@
+// The pressure Poisson equation (notes §7, §8; Eq. 15 discretised by Eq. 20): the Neumann property of folded
+// images, the pinned row, and a manufactured solution solved by each linear solver.
+//
+// Theory. On a lattice that fills the box exactly, the mirror images continue the lattice, so A = -L acts on
+// the even extension of p: a translation-invariant stencil for which p = cos(pi x/W) cos(pi y/H) (dp/dn = 0)
+// is an exact eigenvector, A p = lambda_h p. With b = lambda p, lambda = pi^2 (1/W^2 + 1/H^2), and row k pinned
+// to p_k = 0, the discrete solution is (lambda/lambda_h)(p - p_k): the error is |lambda/lambda_h - 1| times
+// max|p - p_k| <= 2. With eta = 0, lambda_h - lambda = O((pi h/W)^2) (the kernel smoothing error): second
+// order. With the solver's eta^2 = 0.01 h^2, eta/h is fixed, so lambda_h carries a resolution-independent
+// relative bias of about -eta^2 <1/r^2> ~ -1% (see test_operators): about 2% of max|p|, not decreasing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "isph/core/errors.hpp"
+#include "isph/pressure/linear_solver.hpp"
+#include "isph/pressure/ppe.hpp"
+#include "support.hpp"
+
+namespace isph {
+namespace {
+
+constexpr double kWidth = 1.0, kHeight = 1.5;
+// "Without eta": eta = 0 exactly would make the self pair of every row 0/0 (r = 0 and r.gradW = 0), so a
+// negligible eta^2 = 1e-12 h^2 (relative bias 1e-12) stands for it.
+constexpr double kNoEta = 1e-12;
+
+double exact_p(Vec2 x) {
+  return std::cos(std::numbers::pi * x.x / kWidth) * std::cos(std::numbers::pi * x.y / kHeight);
+}
+const double kLambda = std::numbers::pi * std::numbers::pi * (1.0 / (kWidth * kWidth) + 1.0 / (kHeight * kHeight));
+
+// The particle closest to the top centre, where Simulation pins the pressure.
+std::int32_t top_centre(const test::Cloud& cloud) {
+  std::int32_t best = 0;
+  const Vec2 target{0.5 * kWidth, kHeight};
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (norm2(cloud.points.position[i] - target) < norm2(cloud.points.position[best] - target))
+      best = static_cast<std::int32_t>(i);
+  return best;
+}
+
+std::vector<Vec2> lattice(double resolution) {
+  return test::layout_positions(test::box_case(kWidth, kHeight, resolution, Layout::lattice));
+}
+
+// Row sums of every row but the pinned one vanish (to rounding, relative to the diagonal), the pinned row is
+// the identity row, and the matrix is an M-matrix pattern: positive diagonal, non-positive off-diagonals.
+void expect_neumann_rows(const SparseMatrix& A, std::int32_t pinned) {
+  for (Eigen::Index i = 0; i < A.rows(); ++i) {
+    double sum = 0.0, diagonal = 0.0, off_max = -1e300;
+    int entries = 0;
+    for (SparseMatrix::InnerIterator it(A, i); it; ++it) {
+      sum += it.value();
+      ++entries;
+      if (it.col() == i) diagonal = it.value();
+      else off_max = std::max(off_max, it.value());
+    }
+    if (i == pinned) {
+      EXPECT_EQ(entries, 1);
+      EXPECT_EQ(A.coeff(i, i), 1.0);
+      continue;
+    }
+    ASSERT_GT(diagonal, 0.0) << "row " << i;
+    EXPECT_LE(off_max, 0.0) << "row " << i;
+    // ~50 terms of size <= diagonal: rounding 50 eps |diagonal| ~ 1e-14 |diagonal|.
+    EXPECT_LE(std::abs(sum), 1e-12 * diagonal) << "row " << i << " does not sum to zero";
+  }
+}
+
+TEST(PressureSystem, RowsSumToZeroExceptThePinnedOneOnALattice) {
+  const test::Cloud cloud(lattice(16), kWidth, kHeight, 1.0 / 16);
+  PressureSystem ppe;
+  const std::vector<double> rho(cloud.size(), 1.0);
+  const std::int32_t pinned = top_centre(cloud);
+  ppe.assemble(cloud.nb(), cloud.correction, rho, 0.01 / (16.0 * 16.0), pinned);
+  ASSERT_EQ(ppe.matrix().rows(), static_cast<Eigen::Index>(cloud.size()));
+  expect_neumann_rows(ppe.matrix(), pinned);
+}
+
+TEST(PressureSystem, RowsSumToZeroOnRingsWithVaryingDensity) {
+  // Rings about an off-centre disk in a 4 x 4 box, rho from 1 to 1.5: every pair coefficient 2/(rho_i+rho_j)
+  // differs and a is not symmetric, yet the folded images keep each row's sum at zero.
+  const double resolution = 10.0;
+  const auto positions = test::layout_positions(
+      test::box_case(4.0, 4.0, resolution, Layout::rings, test::disk({1.6, 2.3}, 1.0)));
+  const test::Cloud cloud(positions, 4.0, 4.0, 1.0 / resolution);
+  const auto rho = test::sample(cloud.points, [](Vec2 x) { return 1.0 + 0.125 * x.x; });
+  PressureSystem ppe;
+  ppe.assemble(cloud.nb(), cloud.correction, rho, 0.01 / (resolution * resolution), 17);
+  expect_neumann_rows(ppe.matrix(), 17);
+  // Reassembling the same system (as every step does, storage reused) gives the same matrix.
+  const SparseMatrix first = ppe.matrix();
+  ppe.assemble(cloud.nb(), cloud.correction, rho, 0.01 / (resolution * resolution), 17);
+  EXPECT_EQ((ppe.matrix() - first).norm(), 0.0);
+}
+
+struct Manufactured {
+  double error;  // max |p_h - (p - p_k)| / max |p|
+  SolveReport report;
+};
+
+// Solve A p = lambda p_exact (pinned row: 0) on a lattice of the given resolution with `solver`.
+Manufactured solve_manufactured(LinearSolverKind kind, double resolution, double eta2_over_h2) {
+  const double h = 1.0 / resolution;
+  const test::Cloud cloud(lattice(resolution), kWidth, kHeight, h);
+  const std::vector<double> rho(cloud.size(), 1.0);
+  const std::int32_t pinned = top_centre(cloud);
+  PressureSystem ppe;
+  ppe.assemble(cloud.nb(), cloud.correction, rho, eta2_over_h2 * h * h, pinned);
+
+  const auto p = test::sample(cloud.points, exact_p);
+  Vector b(static_cast<Eigen::Index>(cloud.size())), x = Vector::Zero(static_cast<Eigen::Index>(cloud.size()));
+  for (std::size_t i = 0; i < cloud.size(); ++i) b[static_cast<Eigen::Index>(i)] = kLambda * p[i];
+  b[pinned] = 0.0;
+  Manufactured out;
+  out.report = make_linear_solver(kind, 1e-11, 5000)->solve(ppe.matrix(), b, x);
+  out.error = 0.0;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    out.error = std::max(out.error, std::abs(x[static_cast<Eigen::Index>(i)] - (p[i] - p[pinned])));
+  return out;
+}
+
+struct SolverCase {
+  const char* name;
+  LinearSolverKind kind;
+};
+const SolverCase kSolvers[] = {{"ilut", LinearSolverKind::bicgstab_ilut},
+                               {"amg", LinearSolverKind::bicgstab_amg},
+                               {"jacobi", LinearSolverKind::bicgstab_jacobi}};
+
+class ManufacturedPressure : public ::testing::TestWithParam<SolverCase> {
+ protected:
+  void SetUp() override {
+    try {
+      make_linear_solver(GetParam().kind, 1e-8, 10);
+    } catch (const InputError& e) {
+      GTEST_SKIP() << e.what();
+    }
+  }
+};
+
+// Observed (eta = 0): error 6.6e-3 at dx = 1/16, 1.7e-3 at dx = 1/32, order 2.0, for every solver.
+TEST_P(ManufacturedPressure, ConvergesAtSecondOrderWithoutEta) {
+  const Manufactured coarse = solve_manufactured(GetParam().kind, 16, kNoEta);
+  const Manufactured fine = solve_manufactured(GetParam().kind, 32, kNoEta);
+  ASSERT_TRUE(coarse.report.converged) << "residual " << coarse.report.residual;
+  ASSERT_TRUE(fine.report.converged) << "residual " << fine.report.residual;
+  const double order = std::log2(coarse.error / fine.error);
+  std::cout << "[ " << GetParam().name << " ] eta = 0: error " << coarse.error << " (dx = 1/16, "
+            << coarse.report.iterations << " it), " << fine.error << " (dx = 1/32, " << fine.report.iterations
+            << " it), order " << order << "\n";
+  EXPECT_LT(coarse.error, 0.03) << "a few percent of max |p| = 1";
+  EXPECT_LT(fine.error, coarse.error);
+  EXPECT_GT(order, 1.5) << "second order expected";
+}
+
+// Observed (eta^2 = 0.01 h^2): error about 2% of max|p| at both resolutions: the eta bias does not refine away.
+TEST_P(ManufacturedPressure, SolverEtaKeepsTheErrorWithinAFewPercent) {
+  const Manufactured coarse = solve_manufactured(GetParam().kind, 16, 0.01);
+  const Manufactured fine = solve_manufactured(GetParam().kind, 32, 0.01);
+  ASSERT_TRUE(coarse.report.converged) << "residual " << coarse.report.residual;
+  ASSERT_TRUE(fine.report.converged) << "residual " << fine.report.residual;
+  std::cout << "[ " << GetParam().name << " ] eta^2 = 0.01 h^2: error " << coarse.error << " (dx = 1/16), "
+            << fine.error << " (dx = 1/32)\n";
+  EXPECT_LT(coarse.error, 0.04);
+  EXPECT_LT(fine.error, 0.04);
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, ManufacturedPressure, ::testing::ValuesIn(kSolvers),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace isph

@@ -1,0 +1,105 @@
+// A fluid at rest stays at rest (notes §3): with a neutrally buoyant body (R = 1) every particle has rho = 1,
+// the body force (1 - 1/rho) vanishes, the viscous term of u = 0 is zero, the PPE source is zero and the
+// shifting displacement scales with u_max = 0. Blending may leave rho = 1 off by an ulp, which drives at most
+// ~dt * 1e-16 per step: |u| < 1e-10 is a bound with a wide margin, and any real force (a wrong sign of the
+// buoyancy, a spurious pressure gradient, a wall image with the wrong velocity) shows at order dt ~ 0.1.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "isph/cases/case_file.hpp"
+#include "isph/stepping/simulation.hpp"
+
+namespace isph {
+namespace {
+
+// A 3 x 3 box with a disk of diameter 1 at its centre, d/dx = 8, no output.
+Case resting_case(const std::string& layout, const std::string& solver) {
+  const std::string toml = R"(
+[domain]
+width = 3.0
+height = 3.0
+
+[[bodies]]
+diameter = 1.0
+center = [1.5, 1.5]
+density_ratio = 1.0
+viscosity_ratio = 100.0
+
+[numerics]
+resolution = 8
+layout = ")" + layout + R"("
+ppe_solver = ")" + solver + R"("
+
+[output]
+snapshot_interval = 0
+plots = false
+)";
+  return read_case_string(toml);
+}
+
+double max_speed(const ParticleSet& p) {
+  double m = 0.0;
+  for (const Vec2& u : p.velocity) m = std::max(m, norm(u));
+  return m;
+}
+
+// Positions indexed by the particles' stable id (the simulation reorders them by cell).
+std::vector<Vec2> positions_by_id(const ParticleSet& p) {
+  std::vector<Vec2> out(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) out[static_cast<std::size_t>(p.id[i])] = p.position[i];
+  return out;
+}
+
+struct RestCase {
+  const char* layout;
+  const char* solver;
+};
+
+class FluidAtRest : public ::testing::TestWithParam<RestCase> {};
+
+TEST_P(FluidAtRest, StaysAtRestForFiveSteps) {
+  Simulation sim(resting_case(GetParam().layout, GetParam().solver));
+  ASSERT_EQ(sim.bodies().size(), 1u);
+  ASSERT_FALSE(sim.bodies()[0].members.empty());
+  const BodyState start = sim.bodies()[0].state;
+  const auto start_positions = positions_by_id(sim.particles());
+
+  for (int step = 0; step < 5; ++step) {
+    const StepRecord record = sim.advance();
+    EXPECT_LT(record.u_max, 1e-10) << "step " << record.step;
+    EXPECT_LT(max_speed(sim.particles()), 1e-10) << "step " << record.step;
+  }
+  EXPECT_EQ(sim.steps(), 5);
+  EXPECT_GT(sim.time(), 0.0);
+  for (double rho : sim.particles().density) ASSERT_NEAR(rho, 1.0, 1e-14);
+  EXPECT_NEAR(sim.driving_force(0), 0.0, 1e-14);
+
+  const BodyState end = sim.bodies()[0].state;
+  EXPECT_LT(norm(end.centre - start.centre), 1e-10);
+  EXPECT_LT(norm(end.velocity), 1e-10);
+  EXPECT_LT(std::abs(end.omega), 1e-10);
+  EXPECT_LT(std::abs(end.theta - start.theta), 1e-10);
+
+  // No particle moved (u = 0 and u_max = 0 switch shifting off), and no pressure built up.
+  const auto end_positions = positions_by_id(sim.particles());
+  double moved = 0.0;
+  for (std::size_t k = 0; k < end_positions.size(); ++k) moved = std::max(moved, norm(end_positions[k] - start_positions[k]));
+  EXPECT_LT(moved, 1e-10);
+  double p_max = 0.0;
+  for (double p : sim.particles().pressure) p_max = std::max(p_max, std::abs(p));
+  EXPECT_LT(p_max, 1e-8);
+}
+
+INSTANTIATE_TEST_SUITE_P(Layouts, FluidAtRest,
+                         ::testing::Values(RestCase{"rings", "bicgstab-jacobi"}, RestCase{"lattice", "bicgstab-jacobi"},
+                                           RestCase{"rings", "bicgstab-ilut"}),
+                         [](const auto& info) {
+                           return std::string(info.param.layout) + "_" +
+                                  (std::string(info.param.solver) == "bicgstab-jacobi" ? "jacobi" : "ilut");
+                         });
+
+}  // namespace
+}  // namespace isph
