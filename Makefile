@@ -1,5 +1,6 @@
 # Thin wrapper over CMake presets; see README.md.
 JOBS ?= $(shell nproc)
+MAKEFLAGS += --no-print-directory
 DEMO_DIR ?= results/demo
 DEMO_RESOLUTION ?= 8
 

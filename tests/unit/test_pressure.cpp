@@ -144,31 +144,35 @@ class ManufacturedPressure : public ::testing::TestWithParam<SolverCase> {
   }
 };
 
-// Observed (eta = 0): error 6.6e-3 at dx = 1/16, 1.7e-3 at dx = 1/32, order 2.0, for every solver.
+// Observed (eta -> 0), every solver: error 7.0e-3 at dx = 1/16, 1.4e-3 at dx = 1/32, order 2.3.
 TEST_P(ManufacturedPressure, ConvergesAtSecondOrderWithoutEta) {
   const Manufactured coarse = solve_manufactured(GetParam().kind, 16, kNoEta);
   const Manufactured fine = solve_manufactured(GetParam().kind, 32, kNoEta);
   ASSERT_TRUE(coarse.report.converged) << "residual " << coarse.report.residual;
   ASSERT_TRUE(fine.report.converged) << "residual " << fine.report.residual;
   const double order = std::log2(coarse.error / fine.error);
-  std::cout << "[ " << GetParam().name << " ] eta = 0: error " << coarse.error << " (dx = 1/16, "
+  std::cout << "[ " << GetParam().name << " ] eta -> 0: error " << coarse.error << " (dx = 1/16, "
             << coarse.report.iterations << " it), " << fine.error << " (dx = 1/32, " << fine.report.iterations
             << " it), order " << order << "\n";
   EXPECT_LT(coarse.error, 0.03) << "a few percent of max |p| = 1";
-  EXPECT_LT(fine.error, coarse.error);
   EXPECT_GT(order, 1.5) << "second order expected";
 }
 
-// Observed (eta^2 = 0.01 h^2): error about 2% of max|p| at both resolutions: the eta bias does not refine away.
+// With the solver's eta^2 = 0.01 h^2 (Simulation's value). Observed, every solver: 1.45% at dx = 1/16, 0.86%
+// at dx = 1/32: the error falls, but towards a floor of ~0.7% (the eta bias of lambda_h: the difference to the
+// eta -> 0 error stays 0.75%, 0.72%), so the observed order drops to 0.75 and tends to 0.
 TEST_P(ManufacturedPressure, SolverEtaKeepsTheErrorWithinAFewPercent) {
   const Manufactured coarse = solve_manufactured(GetParam().kind, 16, 0.01);
   const Manufactured fine = solve_manufactured(GetParam().kind, 32, 0.01);
   ASSERT_TRUE(coarse.report.converged) << "residual " << coarse.report.residual;
   ASSERT_TRUE(fine.report.converged) << "residual " << fine.report.residual;
+  const double floor = fine.error - solve_manufactured(GetParam().kind, 32, kNoEta).error;
   std::cout << "[ " << GetParam().name << " ] eta^2 = 0.01 h^2: error " << coarse.error << " (dx = 1/16), "
-            << fine.error << " (dx = 1/32)\n";
-  EXPECT_LT(coarse.error, 0.04);
-  EXPECT_LT(fine.error, 0.04);
+            << fine.error << " (dx = 1/32); the part due to eta at dx = 1/32: " << floor << "\n";
+  EXPECT_LT(coarse.error, 0.03) << "a few percent of max |p| = 1";
+  EXPECT_LT(fine.error, coarse.error);
+  EXPECT_GT(floor, 0.004) << "eta/h is fixed: its ~1% bias of the Laplacian cannot refine away";
+  EXPECT_LT(floor, 0.015);
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, ManufacturedPressure, ::testing::ValuesIn(kSolvers),

@@ -6,32 +6,37 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "isph/cases/case_file.hpp"
+#include "isph/core/errors.hpp"
 #include "isph/stepping/simulation.hpp"
 
 namespace isph {
 namespace {
 
-// A 3 x 3 box with a disk of diameter 1 at its centre, d/dx = 8, no output.
-Case resting_case(const std::string& layout, const std::string& solver) {
+// A box of width x 3 with a disk of diameter 1 at its centre, d/dx = 8, no output.
+Case resting_case(const std::string& layout, const std::string& solver, double density_ratio = 1.0,
+                  double width = 3.0) {
   const std::string toml = R"(
 [domain]
-width = 3.0
+width = )" + std::to_string(width) + R"(
 height = 3.0
 
 [[bodies]]
 diameter = 1.0
-center = [1.5, 1.5]
-density_ratio = 1.0
+center = [)" + std::to_string(0.5 * width) + R"(, 1.5]
+density_ratio = )" + std::to_string(density_ratio) + R"(
 viscosity_ratio = 100.0
 
 [numerics]
 resolution = 8
 layout = ")" + layout + R"("
 ppe_solver = ")" + solver + R"("
+ppe_tolerance = 1e-12
 
 [output]
 snapshot_interval = 0
@@ -60,8 +65,18 @@ struct RestCase {
 
 class FluidAtRest : public ::testing::TestWithParam<RestCase> {};
 
+std::unique_ptr<Simulation> make_simulation(const Case& c) {
+  try {
+    return std::make_unique<Simulation>(c);
+  } catch (const InputError& e) {  // bicgstab-amg in a build without hypre
+    return nullptr;
+  }
+}
+
 TEST_P(FluidAtRest, StaysAtRestForFiveSteps) {
-  Simulation sim(resting_case(GetParam().layout, GetParam().solver));
+  const auto made = make_simulation(resting_case(GetParam().layout, GetParam().solver));
+  if (!made) GTEST_SKIP() << GetParam().solver << " is not available in this build";
+  Simulation& sim = *made;
   ASSERT_EQ(sim.bodies().size(), 1u);
   ASSERT_FALSE(sim.bodies()[0].members.empty());
   const BodyState start = sim.bodies()[0].state;
@@ -93,12 +108,33 @@ TEST_P(FluidAtRest, StaysAtRestForFiveSteps) {
   EXPECT_LT(p_max, 1e-8);
 }
 
+// The control: a heavy disk (R = 1.25) must start to sink, so the checks above do see a force when there is
+// one; and straight down. The lattice case is mirror-symmetric about x = W/2 to the last bit (dx = 1/8 is exact
+// in binary) if the pinned pressure particle, the one nearest the top centre, lies on the axis: with W = 25/8
+// there is a column on it. Then every operator, the images and the solve keep the symmetry to rounding, and
+// the lateral velocity must stay at rounding level (observed |U_x| / |U_y| ~ 1e-16).
+// (With W = 3 the pin is half a spacing off the axis; from step 2 on, when the particles have left the lattice
+// and the corrected matrix is no longer symmetric, the pinned row absorbs the inconsistency of the Neumann
+// problem (notes §8) as a point source off the axis: |U_x| / |U_y| ~ 1e-6 after 3 steps.)
+TEST(FluidAtRest, HeavyBodyStartsToSinkStraightDown) {
+  Simulation sim(resting_case("lattice", "bicgstab-ilut", 1.25, 25.0 / 8.0));
+  const BodyState start = sim.bodies()[0].state;
+  for (int step = 0; step < 3; ++step) sim.advance();
+  const BodyState end = sim.bodies()[0].state;
+  std::cout << "heavy disk after 3 steps: U = (" << end.velocity.x << ", " << end.velocity.y << "), omega "
+            << end.omega << "\n";
+  EXPECT_LT(end.velocity.y, -1e-3);
+  EXPECT_LT(end.centre.y, start.centre.y - 1e-4);
+  EXPECT_LT(std::abs(end.velocity.x), 1e-12 * std::abs(end.velocity.y));
+  EXPECT_LT(std::abs(end.omega), 1e-12 * std::abs(end.velocity.y));
+  EXPECT_GT(max_speed(sim.particles()), 1e-3);
+}
+
 INSTANTIATE_TEST_SUITE_P(Layouts, FluidAtRest,
                          ::testing::Values(RestCase{"rings", "bicgstab-jacobi"}, RestCase{"lattice", "bicgstab-jacobi"},
-                                           RestCase{"rings", "bicgstab-ilut"}),
+                                           RestCase{"rings", "bicgstab-ilut"}, RestCase{"rings", "bicgstab-amg"}),
                          [](const auto& info) {
-                           return std::string(info.param.layout) + "_" +
-                                  (std::string(info.param.solver) == "bicgstab-jacobi" ? "jacobi" : "ilut");
+                           return std::string(info.param.layout) + "_" + std::string(info.param.solver).substr(9);
                          });
 
 }  // namespace
