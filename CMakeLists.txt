@@ -48,6 +48,13 @@ add_executable(isph src/app/main.cpp)
 target_link_libraries(isph PRIVATE isph_core CLI11::CLI11)
 set_target_properties(isph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(isph_bench bench/bench_phases.cpp)
+  target_link_libraries(isph_bench PRIVATE isph_core benchmark::benchmark)
+  set_target_properties(isph_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
+
 if(ISPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

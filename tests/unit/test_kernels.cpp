@@ -15,11 +15,17 @@ namespace {
 template <class K>
 constexpr KernelKind kind_of();
 template <>
-constexpr KernelKind kind_of<QuinticSpline>() { return KernelKind::quintic; }
+constexpr KernelKind kind_of<QuinticSpline>() {
+  return KernelKind::quintic;
+}
 template <>
-constexpr KernelKind kind_of<CubicSpline>() { return KernelKind::cubic; }
+constexpr KernelKind kind_of<CubicSpline>() {
+  return KernelKind::cubic;
+}
 template <>
-constexpr KernelKind kind_of<WendlandC2>() { return KernelKind::wendland_c2; }
+constexpr KernelKind kind_of<WendlandC2>() {
+  return KernelKind::wendland_c2;
+}
 
 // Smoothing lengths: a unit one, a typical dx = 1/12, and one that is not a round number.
 const std::vector<double> kLengths{1.0, 1.0 / 12.0, 0.37};
@@ -29,9 +35,9 @@ class KernelTest : public ::testing::Test {};
 using KernelTypes = ::testing::Types<QuinticSpline, CubicSpline, WendlandC2>;
 TYPED_TEST_SUITE(KernelTest, KernelTypes);
 
-// Composite Simpson rule of 2 pi r W(r) over [0, support], with a node on every multiple of h (the kernels are
-// polynomials between those), so that its error is O(step^4 max|d^4 (rW)/dr^4|): observed 2e-12 (quintic),
-// 7e-12 (cubic), 1e-11 (Wendland) at 400 intervals per h, for every h.
+// Composite Simpson rule of 2 pi r W(r) over [0, support], with a node on every multiple of h (the kernels
+// are polynomials between those), so that its error is O(step^4 max|d^4 (rW)/dr^4|): observed 2e-12
+// (quintic), 7e-12 (cubic), 1e-11 (Wendland) at 400 intervals per h, for every h.
 template <class K>
 double integral_2d(const K& k) {
   const int per_h = 400;
@@ -113,8 +119,8 @@ TYPED_TEST(KernelTest, RuntimeWrapperGivesTheConcreteValues) {
   }
 }
 
-// grad_i W_ij as stored in the neighbour list: W'(r) r_ij / r, hence antisymmetric in (i, j) with W symmetric,
-// pointing from i towards j (W' < 0), and equal to the gradient of W(|x_i - x_j|) in x_i.
+// grad_i W_ij as stored in the neighbour list: W'(r) r_ij / r, hence antisymmetric in (i, j) with W
+// symmetric, pointing from i towards j (W' < 0), and equal to the gradient of W(|x_i - x_j|) in x_i.
 TYPED_TEST(KernelTest, PairGradientIsAntisymmetric) {
   const double h = 0.1, width = 1.0, height = 1.0;
   const Kernel kernel(kind_of<TypeParam>(), h);

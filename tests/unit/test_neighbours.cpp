@@ -56,9 +56,10 @@ TEST(NeighbourList, RowsMatchBruteForceOverAllPoints) {
       EXPECT_DOUBLE_EQ(got[m].gradW.x, expected[m].gradW.x);
       EXPECT_DOUBLE_EQ(got[m].gradW.y, expected[m].gradW.y);
     }
-    EXPECT_TRUE(std::any_of(got.begin(), got.end(), [&](const Entry& e) {
-      return e.j == static_cast<std::int32_t>(i) && e.W == k.W(0.0);
-    })) << "row " << i << " must hold its own particle";
+    EXPECT_TRUE(
+        std::any_of(got.begin(), got.end(),
+                    [&](const Entry& e) { return e.j == static_cast<std::int32_t>(i) && e.W == k.W(0.0); }))
+        << "row " << i << " must hold its own particle";
     pairs += got.size();
   }
   EXPECT_GT(pairs, 20 * cloud.size());
@@ -111,7 +112,9 @@ std::vector<std::size_t> images_of(const Points& points, std::int32_t parent) {
     if (points.parent[j] == parent) out.push_back(j);
   // In a fixed order: x-mirror, y-mirror, corner (by the reflection's signs).
   std::sort(out.begin(), out.end(), [&](std::size_t a, std::size_t b) {
-    auto rank = [&](std::size_t j) { return points.reflect[j].x < 0 && points.reflect[j].y < 0 ? 2 : points.reflect[j].x < 0 ? 0 : 1; };
+    auto rank = [&](std::size_t j) {
+      return points.reflect[j].x < 0 && points.reflect[j].y < 0 ? 2 : points.reflect[j].x < 0 ? 0 : 1;
+    };
     return rank(a) < rank(b);
   });
   return out;

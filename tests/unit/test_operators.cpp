@@ -2,22 +2,22 @@
 // on the concentric-ring layout, in the interior and next to a mirrored wall.
 //
 // Theory, Eq. (18). With b^l = sum_j V_j (f_j - f_i) dW/dx^l and a^{kl} = sum_j V_j (x_j - x_i)^k dW/dx^l, a
-// linear field f = f_0 + g.x gives b = g a exactly, on any point set, so Eq. (18) returns g to rounding (1e-10
-// relative leaves 10^5 ulps for sums of ~100 terms of size |g|). Next to a mirrored wall the images carry
-// their parent's value, so the identity holds only for fields that are even about the wall (they take at the
-// image position the value the parent carries): near x = 0 that is a field of y alone. A vector image carries
-// S u = -u (wall), so a velocity odd about the wall, u = x v, is exact there.
+// linear field f = f_0 + g.x gives b = g a exactly, on any point set, so Eq. (18) returns g to rounding
+// (1e-10 relative leaves 10^5 ulps for sums of ~100 terms of size |g|). Next to a mirrored wall the images
+// carry their parent's value, so the identity holds only for fields that are even about the wall (they take
+// at the image position the value the parent carries): near x = 0 that is a field of y alone. A vector image
+// carries S u = -u (wall), so a velocity odd about the wall, u = x v, is exact there.
 //
 // Theory, Eq. (20). For a quadratic, f_i - f_j = g_i.r_ij - (1/2) r_ij^T H r_ij, so
 //   lap_h f_i = g_i . m_i + 8/(2 + tr a) sum_j V_j (1/2) r^T H r (-W'/r) r^2/(r^2 + eta^2),
 // with m_i = 8/(2 + tr a) sum_j V_j grad W_ij r^2/(r^2 + eta^2) (a zeroth kernel moment). Eq. (20) has no
 // first-order correction: m_i = 0 only on a symmetric support (lattice), on rings it is O(disorder / h). The
 // second term is (8/(2 + tr a)) (H : a*) / 2 with a* the tensor weighted by r^2/(r^2 + eta^2); it is tr H if
-// a = I and eta = 0, and eta^2 = 0.01 h^2 lowers it by about eta^2 <1/r^2> (continuum estimate for the quintic
-// at h = dx: 0.97%). So: 1% for quadratics on the lattice (interior and mirrored walls), 1% for the isotropic
-// quadratic centred at the particle (g_i = 0) on the ring interior, and, checked to rounding, the identities
-// above, which show where the rings' larger errors come from (m_i; the anisotropy of a; the half-empty band
-// next to the walls).
+// a = I and eta = 0, and eta^2 = 0.01 h^2 lowers it by about eta^2 <1/r^2> (continuum estimate for the
+// quintic at h = dx: 0.97%). So: 1% for quadratics on the lattice (interior and mirrored walls), 1% for the
+// isotropic quadratic centred at the particle (g_i = 0) on the ring interior, and, checked to rounding, the
+// identities above, which show where the rings' larger errors come from (m_i; the anisotropy of a; the
+// half-empty band next to the walls).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -53,7 +53,8 @@ double laplacian(const test::Cloud& cloud, const std::vector<double>& f, std::si
   const Neighbourhood nb = cloud.nb();
   double lap = 0.0;
   for (auto k = cloud.list.begin(i); k < cloud.list.end(i); ++k)
-    lap += laplacian_weight(nb, cloud.correction, i, k, eta2) * (f[i] - f[cloud.points.parent[cloud.list.index[k]]]);
+    lap += laplacian_weight(nb, cloud.correction, i, k, eta2) *
+           (f[i] - f[cloud.points.parent[cloud.list.index[k]]]);
   return lap;
 }
 
@@ -61,10 +62,12 @@ double laplacian(const test::Cloud& cloud, const std::vector<double>& f, std::si
 double worse(double worst, double e) { return e <= worst ? worst : e; }
 
 // Largest |grad f_i - g| / |g| over the particles `at`, for the linear field f = f0 + g.x.
-double linear_gradient_error(const test::Cloud& cloud, const std::vector<std::size_t>& at, double f0, Vec2 g) {
+double linear_gradient_error(const test::Cloud& cloud, const std::vector<std::size_t>& at, double f0,
+                             Vec2 g) {
   const auto f = test::sample(cloud.points, [&](Vec2 x) { return f0 + dot(g, x); });
   double worst = 0.0;
-  for (std::size_t i : at) worst = worse(worst, norm(gradient(cloud.nb(), cloud.correction, f, i) - g) / norm(g));
+  for (std::size_t i : at)
+    worst = worse(worst, norm(gradient(cloud.nb(), cloud.correction, f, i) - g) / norm(g));
   return worst;
 }
 
@@ -75,7 +78,7 @@ double linear_vector_gradient_error(const test::Cloud& cloud, const std::vector<
   double worst = 0.0;
   for (std::size_t i : at)
     worst = worse(worst, test::max_abs_entry(vector_gradient(cloud.nb(), cloud.correction, u, i) - G) /
-                                test::max_abs_entry(G));
+                             test::max_abs_entry(G));
   return worst;
 }
 
@@ -92,7 +95,8 @@ double laplacian_error(const test::Cloud& cloud, const std::vector<std::size_t>&
 // The same for a quadratic centred at each particle, q_i(x) = (1/2)(x - x_i)^T H (x - x_i), whose gradient
 // vanishes at x_i; exact value tr H. Only for particles without images in their support.
 // Fills q_i over row i of `values` (the entries Eq. (20) reads at i).
-void fill_local_quadratic(const test::Cloud& cloud, std::size_t i, const Mat2& H, std::vector<double>& values) {
+void fill_local_quadratic(const test::Cloud& cloud, std::size_t i, const Mat2& H,
+                          std::vector<double>& values) {
   const Vec2 xi = cloud.points.position[i];
   for (auto k = cloud.list.begin(i); k < cloud.list.end(i); ++k) {
     const Vec2 d = cloud.points.position[cloud.list.index[k]] - xi;
@@ -111,7 +115,8 @@ double local_laplacian_error(const test::Cloud& cloud, const std::vector<std::si
   return worst;
 }
 
-const Mat2 kRadial{2.0, 0.0, 0.0, 2.0}, kAlongX{2.0, 0.0, 0.0, 0.0}, kSaddle{0.0, 1.0, 1.0, 0.0};  // |x|^2, x^2, xy
+// Hessians of |x|^2, x^2 and xy.
+const Mat2 kRadial{2.0, 0.0, 0.0, 2.0}, kAlongX{2.0, 0.0, 0.0, 0.0}, kSaddle{0.0, 1.0, 1.0, 0.0};
 
 // Particles next to the wall x = 0 (images through it in their support) but clear of the other walls.
 std::vector<std::size_t> next_to_left_wall(const test::Cloud& cloud) {
@@ -124,7 +129,8 @@ std::vector<std::size_t> next_to_left_wall(const test::Cloud& cloud) {
 // Particles in the support of both x = 0 and y = 0 (wall and corner images).
 std::vector<std::size_t> in_bottom_left_corner(const test::Cloud& cloud) {
   const double s = cloud.support();
-  return cloud.select([&](std::size_t i) { return cloud.points.position[i].x < s && cloud.points.position[i].y < s; });
+  return cloud.select(
+      [&](std::size_t i) { return cloud.points.position[i].x < s && cloud.points.position[i].y < s; });
 }
 
 // One cloud per layout, shared by the tests below (they only read it).
@@ -148,8 +154,8 @@ TEST_P(Operators, CorrectedGradientIsExactForLinearFields) {
   const double along_y = linear_gradient_error(cloud_, interior, -1.0, {0.0, 2.0});
   // Even about x = 0: a field of y alone (the image at (-x, y) carries the value that belongs there).
   const double at_wall = linear_gradient_error(cloud_, wall, 3.0, {0.0, -1.3});
-  std::cout << "[ " << GetParam().name << " ] Eq. (18) linear fields, max rel. error: interior " << general << ", "
-            << along_y << "; next to x = 0 " << at_wall << "\n";
+  std::cout << "[ " << GetParam().name << " ] Eq. (18) linear fields, max rel. error: interior " << general
+            << ", " << along_y << "; next to x = 0 " << at_wall << "\n";
   EXPECT_LT(general, 1e-10);
   EXPECT_LT(along_y, 1e-10);
   EXPECT_LT(at_wall, 1e-10);
@@ -160,7 +166,8 @@ TEST_P(Operators, CorrectedGradientSeesTheMirrorOfAFieldOddAboutTheWall) {
   // so the gradient must be wrong at the wall. This shows the exactness above is not vacuous.
   const auto wall = next_to_left_wall(cloud_);
   const double odd = linear_gradient_error(cloud_, wall, 0.0, {1.0, 0.0});
-  std::cout << "[ " << GetParam().name << " ] f = x next to x = 0 (odd, mirrored as even): max rel. error " << odd << "\n";
+  std::cout << "[ " << GetParam().name << " ] f = x next to x = 0 (odd, mirrored as even): max rel. error "
+            << odd << "\n";
   EXPECT_GT(odd, 0.1);
 }
 
@@ -176,10 +183,9 @@ TEST_P(Operators, VectorGradientIsExactForLinearVelocities) {
   EXPECT_LT(at_wall, 1e-10);
   // The divergence is its trace.
   const auto u = test::sample(cloud_.points, [&](Vec2 x) { return Vec2{0.5, -0.2} + G * x; });
-  for (std::size_t i : interior) EXPECT_NEAR(divergence(cloud_.nb(), cloud_.correction, u, i), G.trace(), 1e-10);
+  for (std::size_t i : interior)
+    EXPECT_NEAR(divergence(cloud_.nb(), cloud_.correction, u, i), G.trace(), 1e-10);
 }
-
-
 
 // ---- Eq. (20) on the lattice
 
@@ -189,11 +195,12 @@ TEST(LatticeLaplacian, QuadraticsWithinOnePercentInTheInterior) {
   const test::Cloud& cloud = cloud_of(Layout::lattice);
   const auto interior = cloud.interior();
   const Vec2 c{0.5 * kBox, 0.5 * kBox};
-  const double radial = laplacian_error(cloud, interior, [&](Vec2 x) { return norm2(x - c); }, 4.0, 4.0, kEta2);
-  const double along_x =
-      laplacian_error(cloud, interior, [&](Vec2 x) { return (x.x - c.x) * (x.x - c.x); }, 2.0, 2.0, kEta2);
-  const double saddle =
-      laplacian_error(cloud, interior, [&](Vec2 x) { return (x.x - c.x) * (x.y - c.y); }, 0.0, 2.0, kEta2);
+  const double radial = laplacian_error(
+      cloud, interior, [&](Vec2 x) { return norm2(x - c); }, 4.0, 4.0, kEta2);
+  const double along_x = laplacian_error(
+      cloud, interior, [&](Vec2 x) { return (x.x - c.x) * (x.x - c.x); }, 2.0, 2.0, kEta2);
+  const double saddle = laplacian_error(
+      cloud, interior, [&](Vec2 x) { return (x.x - c.x) * (x.y - c.y); }, 0.0, 2.0, kEta2);
   std::cout << "lattice interior, Eq. (20) max rel. error: |x|^2 " << radial << ", x^2 " << along_x << ", xy "
             << saddle << "\n";
   EXPECT_LT(radial, 0.01);
@@ -256,8 +263,8 @@ double predicted_local_laplacian(const test::Cloud& cloud, std::size_t i, const 
 
 // Quadratics centred at each particle (g_i = 0): only the second-order part, which is exactly the prediction
 // above (checked to rounding, sums of ~100 terms of size 1). Eq. (20) normalises only the trace of a, so the
-// isotropic |x - x_i|^2 is within the eta bias while x^2 and xy see the anisotropy of a on rings. Observed max
-// rel. error, bulk (beyond 3h from the ring centre) / core (within 3h, rings of 3, 9, 16 particles):
+// isotropic |x - x_i|^2 is within the eta bias while x^2 and xy see the anisotropy of a on rings. Observed
+// max rel. error, bulk (beyond 3h from the ring centre) / core (within 3h, rings of 3, 9, 16 particles):
 // |x|^2 0.76% / 2.2%, x^2 1.8% / 4.3%, xy 0.71% / 3.6% (against the scale 2).
 TEST(RingsLaplacian, LocalQuadraticsInTheInterior) {
   const test::Cloud& cloud = cloud_of(Layout::rings);
@@ -270,8 +277,9 @@ TEST(RingsLaplacian, LocalQuadraticsInTheInterior) {
     const double scale = H.trace() > 0.0 ? H.trace() : 2.0;  // xy: against the scale 2
     const double e_bulk = local_laplacian_error(cloud, bulk, H, scale, kEta2);
     const double e_core = local_laplacian_error(cloud, core, H, scale, kEta2);
-    std::cout << "rings interior, Eq. (20) of (x - x_i)^T H (x - x_i) / 2, H = [" << H.xx << " " << H.xy << "; "
-              << H.yx << " " << H.yy << "]: max rel. error bulk " << e_bulk << ", core " << e_core << "\n";
+    std::cout << "rings interior, Eq. (20) of (x - x_i)^T H (x - x_i) / 2, H = [" << H.xx << " " << H.xy
+              << "; " << H.yx << " " << H.yy << "]: max rel. error bulk " << e_bulk << ", core " << e_core
+              << "\n";
     std::vector<double> q(cloud.size());
     for (std::size_t i : cloud.interior()) {
       fill_local_quadratic(cloud, i, H, q);
@@ -309,7 +317,8 @@ TEST_P(Operators, LaplacianOfALinearFieldIsItsZerothMomentTerm) {
     ASSERT_NEAR(laplacian(cloud_, f, i, kEta2), dot(g, m), 1e-10 / kH) << "particle " << i;
   }
   const Vec2 c{0.5 * kBox, 0.5 * kBox};
-  const double global = laplacian_error(cloud_, interior, [&](Vec2 x) { return norm2(x - c); }, 4.0, 4.0, kEta2);
+  const double global = laplacian_error(
+      cloud_, interior, [&](Vec2 x) { return norm2(x - c); }, 4.0, 4.0, kEta2);
   std::cout << "[ " << GetParam().name << " ] interior: max h |m_i| " << m_max
             << "; Eq. (20) of |x - (2, 2)|^2, max rel. error " << global << "\n";
   if (GetParam().kind == Layout::lattice) {
@@ -321,7 +330,8 @@ TEST_P(Operators, LaplacianOfALinearFieldIsItsZerothMomentTerm) {
 // tangential local quadratic (y - y_i)^2 is even about x = 0 (so its images carry the right values) with zero
 // gradient at x_i: Eq. (20) gives the prediction above, with the images in a*; checked to rounding, which
 // also checks the images' values. Exact would be 2; observed up to 40% off in the band (tr a in [1.35, 2.11])
-// and the interior's 0.7% three spacings in. The lattice (above) shows that the walls themselves cost nothing.
+// and the interior's 0.7% three spacings in. The lattice (above) shows that the walls themselves cost
+// nothing.
 TEST(RingsLaplacian, NextToAWallItIsSetByTheCorrectiveTensor) {
   const test::Cloud& cloud = cloud_of(Layout::rings);
   const auto wall = next_to_left_wall(cloud);

@@ -3,11 +3,12 @@
 //
 // Theory. On a lattice that fills the box exactly, the mirror images continue the lattice, so A = -L acts on
 // the even extension of p: a translation-invariant stencil for which p = cos(pi x/W) cos(pi y/H) (dp/dn = 0)
-// is an exact eigenvector, A p = lambda_h p. With b = lambda p, lambda = pi^2 (1/W^2 + 1/H^2), and row k pinned
-// to p_k = 0, the discrete solution is (lambda/lambda_h)(p - p_k): the error is |lambda/lambda_h - 1| times
-// max|p - p_k| <= 2. With eta = 0, lambda_h - lambda = O((pi h/W)^2) (the kernel smoothing error): second
-// order. With the solver's eta^2 = 0.01 h^2, eta/h is fixed, so lambda_h carries a resolution-independent
-// relative bias of about -eta^2 <1/r^2> ~ -1% (see test_operators): about 2% of max|p|, not decreasing.
+// is an exact eigenvector, A p = lambda_h p. With b = lambda p, lambda = pi^2 (1/W^2 + 1/H^2), and row k
+// pinned to p_k = 0, the discrete solution is (lambda/lambda_h)(p - p_k): the error is |lambda/lambda_h - 1|
+// times max|p - p_k| (about 1: the pin sits near the top centre, where p is about 0). With eta = 0,
+// lambda_h - lambda = O((pi h/W)^2) (the kernel smoothing error): second order. With the solver's
+// eta^2 = 0.01 h^2, eta/h is fixed, so lambda_h carries a resolution-independent relative bias of about
+// -eta^2 <1/r^2> (0.65% for quadratics on this lattice, see test_operators): the error tends to that floor.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,7 +33,8 @@ constexpr double kNoEta = 1e-12;
 double exact_p(Vec2 x) {
   return std::cos(std::numbers::pi * x.x / kWidth) * std::cos(std::numbers::pi * x.y / kHeight);
 }
-const double kLambda = std::numbers::pi * std::numbers::pi * (1.0 / (kWidth * kWidth) + 1.0 / (kHeight * kHeight));
+const double kLambda =
+    std::numbers::pi * std::numbers::pi * (1.0 / (kWidth * kWidth) + 1.0 / (kHeight * kHeight));
 
 // The particle closest to the top centre, where Simulation pins the pressure.
 std::int32_t top_centre(const test::Cloud& cloud) {
@@ -57,8 +59,10 @@ void expect_neumann_rows(const SparseMatrix& A, std::int32_t pinned) {
     for (SparseMatrix::InnerIterator it(A, i); it; ++it) {
       sum += it.value();
       ++entries;
-      if (it.col() == i) diagonal = it.value();
-      else off_max = std::max(off_max, it.value());
+      if (it.col() == i)
+        diagonal = it.value();
+      else
+        off_max = std::max(off_max, it.value());
     }
     if (i == pinned) {
       EXPECT_EQ(entries, 1);
@@ -114,7 +118,8 @@ Manufactured solve_manufactured(LinearSolverKind kind, double resolution, double
   ppe.assemble(cloud.nb(), cloud.correction, rho, eta2_over_h2 * h * h, pinned);
 
   const auto p = test::sample(cloud.points, exact_p);
-  Vector b(static_cast<Eigen::Index>(cloud.size())), x = Vector::Zero(static_cast<Eigen::Index>(cloud.size()));
+  Vector b(static_cast<Eigen::Index>(cloud.size())),
+      x = Vector::Zero(static_cast<Eigen::Index>(cloud.size()));
   for (std::size_t i = 0; i < cloud.size(); ++i) b[static_cast<Eigen::Index>(i)] = kLambda * p[i];
   b[pinned] = 0.0;
   Manufactured out;
@@ -159,8 +164,8 @@ TEST_P(ManufacturedPressure, ConvergesAtSecondOrderWithoutEta) {
 }
 
 // With the solver's eta^2 = 0.01 h^2 (Simulation's value). Observed, every solver: 1.45% at dx = 1/16, 0.86%
-// at dx = 1/32: the error falls, but towards a floor of ~0.7% (the eta bias of lambda_h: the difference to the
-// eta -> 0 error stays 0.75%, 0.72%), so the observed order drops to 0.75 and tends to 0.
+// at dx = 1/32: the error falls, but towards a floor of ~0.7% (the eta bias of lambda_h: the difference to
+// the eta -> 0 error stays 0.75%, 0.72%), so the observed order drops to 0.75 and tends to 0.
 TEST_P(ManufacturedPressure, SolverEtaKeepsTheErrorWithinAFewPercent) {
   const Manufactured coarse = solve_manufactured(GetParam().kind, 16, 0.01);
   const Manufactured fine = solve_manufactured(GetParam().kind, 32, 0.01);

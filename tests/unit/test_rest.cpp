@@ -3,6 +3,7 @@
 // shifting displacement scales with u_max = 0. Blending may leave rho = 1 off by an ulp, which drives at most
 // ~dt * 1e-16 per step: |u| < 1e-10 is a bound with a wide margin, and any real force (a wrong sign of the
 // buoyancy, a spurious pressure gradient, a wall image with the wrong velocity) shows at order dt ~ 0.1.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,27 +22,30 @@ namespace {
 // A box of width x 3 with a disk of diameter 1 at its centre, d/dx = 8, no output.
 Case resting_case(const std::string& layout, const std::string& solver, double density_ratio = 1.0,
                   double width = 3.0) {
-  const std::string toml = R"(
+  const std::string toml = fmt::format(R"(
 [domain]
-width = )" + std::to_string(width) + R"(
+width = {width:.6f}
 height = 3.0
 
 [[bodies]]
 diameter = 1.0
-center = [)" + std::to_string(0.5 * width) + R"(, 1.5]
-density_ratio = )" + std::to_string(density_ratio) + R"(
+center = [{centre:.6f}, 1.5]
+density_ratio = {density_ratio:.6f}
 viscosity_ratio = 100.0
 
 [numerics]
 resolution = 8
-layout = ")" + layout + R"("
-ppe_solver = ")" + solver + R"("
-ppe_tolerance = 1e-12
+layout = "{layout}"
+ppe_solver = "{solver}"
+ppe_tolerance = 1e-12   # tight, for the symmetry of the control below
 
 [output]
 snapshot_interval = 0
 plots = false
-)";
+)",
+                                       fmt::arg("width", width), fmt::arg("centre", 0.5 * width),
+                                       fmt::arg("density_ratio", density_ratio), fmt::arg("layout", layout),
+                                       fmt::arg("solver", solver));
   return read_case_string(toml);
 }
 
@@ -101,21 +105,24 @@ TEST_P(FluidAtRest, StaysAtRestForFiveSteps) {
   // No particle moved (u = 0 and u_max = 0 switch shifting off), and no pressure built up.
   const auto end_positions = positions_by_id(sim.particles());
   double moved = 0.0;
-  for (std::size_t k = 0; k < end_positions.size(); ++k) moved = std::max(moved, norm(end_positions[k] - start_positions[k]));
+  for (std::size_t k = 0; k < end_positions.size(); ++k)
+    moved = std::max(moved, norm(end_positions[k] - start_positions[k]));
   EXPECT_LT(moved, 1e-10);
   double p_max = 0.0;
   for (double p : sim.particles().pressure) p_max = std::max(p_max, std::abs(p));
   EXPECT_LT(p_max, 1e-8);
+  std::cout << "[ " << GetParam().layout << ", " << GetParam().solver << " ] after 5 steps: max |u| "
+            << max_speed(sim.particles()) << ", max |p| " << p_max << ", max displacement " << moved << "\n";
 }
 
 // The control: a heavy disk (R = 1.25) must start to sink, so the checks above do see a force when there is
-// one; and straight down. The lattice case is mirror-symmetric about x = W/2 to the last bit (dx = 1/8 is exact
-// in binary) if the pinned pressure particle, the one nearest the top centre, lies on the axis: with W = 25/8
-// there is a column on it. Then every operator, the images and the solve keep the symmetry to rounding, and
-// the lateral velocity must stay at rounding level (observed |U_x| / |U_y| ~ 1e-16).
-// (With W = 3 the pin is half a spacing off the axis; from step 2 on, when the particles have left the lattice
-// and the corrected matrix is no longer symmetric, the pinned row absorbs the inconsistency of the Neumann
-// problem (notes §8) as a point source off the axis: |U_x| / |U_y| ~ 1e-6 after 3 steps.)
+// one; and straight down. The lattice case is mirror-symmetric about x = W/2 to the last bit (dx = 1/8 is
+// exact in binary) if the pinned pressure particle, the one nearest the top centre, lies on the axis: with
+// W = 25/8 there is a column on it. Then every operator, the images and the solve keep the symmetry to
+// rounding, and the lateral velocity must stay at rounding level (observed |U_x| / |U_y| ~ 1e-16).
+// (With W = 3 the pin is half a spacing off the axis; from step 2 on, when the particles have left the
+// lattice and the corrected matrix is no longer symmetric, the pinned row absorbs the inconsistency of the
+// Neumann problem (notes §8) as a point source off the axis: |U_x| / |U_y| ~ 1e-6 after 3 steps.)
 TEST(FluidAtRest, HeavyBodyStartsToSinkStraightDown) {
   Simulation sim(resting_case("lattice", "bicgstab-ilut", 1.25, 25.0 / 8.0));
   const BodyState start = sim.bodies()[0].state;
@@ -130,12 +137,13 @@ TEST(FluidAtRest, HeavyBodyStartsToSinkStraightDown) {
   EXPECT_GT(max_speed(sim.particles()), 1e-3);
 }
 
-INSTANTIATE_TEST_SUITE_P(Layouts, FluidAtRest,
-                         ::testing::Values(RestCase{"rings", "bicgstab-jacobi"}, RestCase{"lattice", "bicgstab-jacobi"},
-                                           RestCase{"rings", "bicgstab-ilut"}, RestCase{"rings", "bicgstab-amg"}),
-                         [](const auto& info) {
-                           return std::string(info.param.layout) + "_" + std::string(info.param.solver).substr(9);
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Layouts, FluidAtRest,
+    ::testing::Values(RestCase{"rings", "bicgstab-jacobi"}, RestCase{"lattice", "bicgstab-jacobi"},
+                      RestCase{"rings", "bicgstab-ilut"}, RestCase{"rings", "bicgstab-amg"}),
+    [](const auto& info) {
+      return std::string(info.param.layout) + "_" + std::string(info.param.solver).substr(9);
+    });
 
 }  // namespace
 }  // namespace isph

@@ -1,8 +1,9 @@
 // The rigid projection of Eq. (9)-(11) (notes §6) and the rigid placement of a body's particles.
 //
 // Theory. With uniform weights and the centre r_c the mean of the members (sum_j s_j = 0), the projection
-// u_j <- U + omega e_z x s_j keeps sum_j u_j = N U and sum_j s_j x u_j = omega sum_j |s_j|^2 = sum_j s_j x u_j;
-// it is a linear projection (exact on rigid fields, idempotent). All of these hold to rounding: 1e-12 relative.
+// u_j <- U + omega e_z x s_j keeps sum_j u_j = N U and sum_j s_j x u_j = omega sum_j |s_j|^2 = sum_j s_j x
+// u_j; it is a linear projection (exact on rigid fields, idempotent). All of these hold to rounding: 1e-12
+// relative.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,7 +24,8 @@ constexpr double kTol = 1e-12;
 // at the mean of its members, as Simulation sets it up. Fluid particles are kept: the projection must leave
 // them alone.
 struct Disk {
-  Disk() : particles(make_layout(test::box_case(4.0, 4.0, 12.0, Layout::rings, test::disk({2.1, 1.8}, 1.0)))) {
+  Disk()
+      : particles(make_layout(test::box_case(4.0, 4.0, 12.0, Layout::rings, test::disk({2.1, 1.8}, 1.0)))) {
     std::vector<RigidBody> bodies(1);
     collect_members(particles, bodies);
     body = bodies[0];
@@ -131,8 +133,8 @@ TEST(RigidBody, CounterClockwiseSpinHasPositiveOmega) {
 }
 
 TEST(RigidBody, MassWeightsConserveMassWeightedMomenta) {
-  // w_j = rho_j / psi_j varying over the body; about the weighted centre (sum w s = 0) the weighted projection
-  // keeps sum w u and sum w s x u, by the same algebra as the uniform one.
+  // w_j = rho_j / psi_j varying over the body; about the weighted centre (sum w s = 0) the weighted
+  // projection keeps sum w u and sum w s x u, by the same algebra as the uniform one.
   Disk disk;
   double total = 0.0;
   Vec2 centre;
@@ -190,7 +192,8 @@ TEST(RigidBody, PlaceRigidlyRotatesOffsetsCounterClockwise) {
   disk.body.state.theta = 0.0;
   place_rigidly(disk.body, disk.particles);
   for (auto j : disk.body.members)
-    EXPECT_NEAR(norm(disk.particles.position[j] - (disk.body.state.centre + disk.particles.body_offset[j])), 0.0, kTol);
+    EXPECT_NEAR(norm(disk.particles.position[j] - (disk.body.state.centre + disk.particles.body_offset[j])),
+                0.0, kTol);
 }
 
 }  // namespace

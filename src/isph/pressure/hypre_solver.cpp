@@ -10,6 +10,10 @@
 #include <numeric>
 #include <vector>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+
 namespace isph {
 
 namespace {
@@ -17,11 +21,17 @@ namespace {
 // MPI and hypre are process-wide libraries: initialised once, on first use, finalised at exit.
 void ensure_mpi() {
   static const bool ready = [] {
+#if defined(__SANITIZE_ADDRESS__)
+    __lsan::ScopedDisabler not_ours;  // OpenMPI's start-up allocations live until exit, by design
+#endif
     int initialised = 0;
     MPI_Initialized(&initialised);
     if (!initialised) {
       MPI_Init(nullptr, nullptr);
       std::atexit([] {
+#if defined(__SANITIZE_ADDRESS__)
+        __lsan::ScopedDisabler not_ours;
+#endif
         int finalised = 0;
         MPI_Finalized(&finalised);
         if (!finalised) MPI_Finalize();

@@ -97,9 +97,11 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
     summary.uy_at_y6 = y6.v;
     summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     summary.particle_steps_per_second =
-        summary.wall_seconds > 0.0 ? static_cast<double>(summary.particles * summary.steps) / summary.wall_seconds
-                                   : 0.0;
-    summary.ppe_iterations_mean = summary.steps > 0 ? ppe_iterations / static_cast<double>(summary.steps) : 0.0;
+        summary.wall_seconds > 0.0
+            ? static_cast<double>(summary.particles * summary.steps) / summary.wall_seconds
+            : 0.0;
+    summary.ppe_iterations_mean =
+        summary.steps > 0 ? ppe_iterations / static_cast<double>(summary.steps) : 0.0;
     summary.driving_force_mean = summary.steps > 0 ? driving / static_cast<double>(summary.steps) : 0.0;
     summary.times = sim.times();
     summary.times.output = output_time.output;
@@ -126,15 +128,19 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
         const BodyState& b = r.bodies[0];
         y6.observe(r.t, b.centre.y, b.velocity.y);
         if (b.centre.y <= 1.0) lateral_open = false;
-        if (lateral_open) summary.max_lateral_drift = std::max(summary.max_lateral_drift, std::abs(b.centre.x - start_centre.x));
+        if (lateral_open)
+          summary.max_lateral_drift =
+              std::max(summary.max_lateral_drift, std::abs(b.centre.x - start_centre.x));
         driving += sim.driving_force(0);
       }
       if (snapshots && sim.time() >= next_snapshot - 1e-9) {
         write_snapshot();
         while (next_snapshot <= sim.time() + 1e-9) next_snapshot += c.output.snapshot_interval;
       }
-      if (options.progress && Clock::now() - last_progress > std::chrono::duration<double>(c.output.progress_interval)) {
-        print_progress(sim, r, c.numerics.end_time, std::chrono::duration<double>(Clock::now() - start).count());
+      if (options.progress &&
+          Clock::now() - last_progress > std::chrono::duration<double>(c.output.progress_interval)) {
+        print_progress(sim, r, c.numerics.end_time,
+                       std::chrono::duration<double>(Clock::now() - start).count());
         last_progress = Clock::now();
       }
     }

@@ -146,23 +146,25 @@ void Simulation::predict(double dt) {
 }
 
 // Eq. (15): lap(p)/rho = div u* / dt, assembled as A p = -div u* / dt.
-SolveReport Simulation::solve_pressure(double dt, double& divergence_max) {
+void Simulation::assemble_pressure(double dt, double& divergence_max) {
   const Neighbourhood nb = neighbourhood();
   const std::size_t n = particles_.size();
   const double eta2 = 0.01 * config_.h() * config_.h();
-  {
-    ScopedTimer timer(times_.assembly);
-    for_each_particle(n, [&](std::size_t i) { rhs_[i] = -divergence(nb, correction_, u_star_, i) / dt; });
-    divergence_max = dt * max_over(n, [&](std::size_t i) { return std::abs(rhs_[i]); });
-    // Remove the volume-weighted mean of the source, so that the pinned row absorbs only what is left of
-    // the inconsistency of the singular Neumann problem.
-    const double volume = sum_over(n, [&](std::size_t i) { return 1.0 / particles_.number_density[i]; });
-    const double mean =
-        sum_over(n, [&](std::size_t i) { return rhs_[i] / particles_.number_density[i]; }) / volume;
-    for_each_particle(n, [&](std::size_t i) { rhs_[i] -= mean; });
-    rhs_[pinned_] = 0.0;
-    ppe_.assemble(nb, correction_, particles_.density, eta2, pinned_);
-  }
+  ScopedTimer timer(times_.assembly);
+  for_each_particle(n, [&](std::size_t i) { rhs_[i] = -divergence(nb, correction_, u_star_, i) / dt; });
+  divergence_max = dt * max_over(n, [&](std::size_t i) { return std::abs(rhs_[i]); });
+  // Remove the volume-weighted mean of the source, so that the pinned row absorbs only what is left of
+  // the inconsistency of the singular Neumann problem.
+  const double volume = sum_over(n, [&](std::size_t i) { return 1.0 / particles_.number_density[i]; });
+  const double mean =
+      sum_over(n, [&](std::size_t i) { return rhs_[i] / particles_.number_density[i]; }) / volume;
+  for_each_particle(n, [&](std::size_t i) { rhs_[i] -= mean; });
+  rhs_[pinned_] = 0.0;
+  ppe_.assemble(nb, correction_, particles_.density, eta2, pinned_);
+}
+
+SolveReport Simulation::solve_pressure() {
+  const std::size_t n = particles_.size();
   ScopedTimer timer(times_.solve);
   for (std::size_t i = 0; i < n; ++i) p_[i] = particles_.pressure[i];  // warm start
   const SolveReport report = solver_->solve(ppe_.matrix(), rhs_, p_);
@@ -240,17 +242,21 @@ StepRecord Simulation::advance() {
   for (std::size_t b = 0; b < bodies_.size(); ++b) bodies_before_[b] = bodies_[b].state;
 
   predict(dt.dt);
-  if (!std::isfinite(largest_speed(u_star_))) fail("the velocity is not finite (NaN) after the viscous predictor");
+  if (!std::isfinite(largest_speed(u_star_)))
+    fail("the velocity is not finite (NaN) after the viscous predictor");
   StepRecord record;
-  const SolveReport solve = solve_pressure(dt.dt, record.divergence_max);
+  assemble_pressure(dt.dt, record.divergence_max);
+  const SolveReport solve = solve_pressure();
   if (!solve.converged)
-    fail(fmt::format("the pressure solve did not converge ({} iterations, relative residual {:.3g}, tolerance {:.3g})",
-                     solve.iterations, solve.residual, num.ppe_tolerance));
+    fail(fmt::format(
+        "the pressure solve did not converge ({} iterations, relative residual {:.3g}, tolerance {:.3g})",
+        solve.iterations, solve.residual, num.ppe_tolerance));
   correct(dt.dt);
   const double u_max_new = largest_speed(u_new_);
   if (!std::isfinite(u_max_new)) fail("the velocity is not finite (NaN)");
   if (u_max_new > num.max_velocity)
-    fail(fmt::format("runaway velocity, u_max = {:.4g} > max_velocity = {:.4g}", u_max_new, num.max_velocity));
+    fail(
+        fmt::format("runaway velocity, u_max = {:.4g} > max_velocity = {:.4g}", u_max_new, num.max_velocity));
   record.wall_reflections = move(dt.dt);
   for (std::size_t b = 0; b < bodies_.size(); ++b)
     for (auto j : bodies_[b].members)

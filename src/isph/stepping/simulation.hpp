@@ -42,15 +42,22 @@ class Simulation {
   // Pressure with its mean removed, for output.
   void normalise_pressure();
 
- private:
+  // The phases of advance(), in order; public so that benchmarks can time each on a real state.
   void reorder_by_cell();
   void find_neighbours();
   void update_phases();
   TimeStep time_step() const;
   void predict(double dt);
-  SolveReport solve_pressure(double dt, double& divergence_max);
+  void assemble_pressure(double dt, double& divergence_max);
+  SolveReport solve_pressure();
   void correct(double dt);
   std::int64_t move(double dt);
+
+  const PressureSystem& pressure_system() const { return ppe_; }
+  const Vector& pressure_source() const { return rhs_; }
+  std::size_t neighbour_pairs() const { return neighbours_.pairs(); }
+
+ private:
   void project_bodies(std::vector<Vec2>& u, bool keep_state);
   Neighbourhood neighbourhood() const { return {neighbours_, points_, particles_.number_density}; }
 

@@ -1,0 +1,116 @@
+// Micro-benchmarks of each phase of a time step, on the paper's box at four resolutions
+// (d/dx = 9, 18, 36, 72: about 16k, 62k, 250k and 1M particles), on a state two steps after release.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+#include "isph/cases/case.hpp"
+#include "isph/pressure/linear_solver.hpp"
+#include "isph/stepping/simulation.hpp"
+
+namespace {
+
+using isph::Simulation;
+
+constexpr double bench_dt = 0.05;
+
+// One simulation per resolution, built on first use and shared by the benchmarks of that resolution.
+Simulation& scene(int resolution) {
+  static std::map<int, std::unique_ptr<Simulation>> scenes;
+  auto& slot = scenes[resolution];
+  if (!slot) {
+    isph::Case c;
+    c.name = "bench";
+    c.bodies.push_back(isph::BodyConfig{});
+    c.numerics.resolution = resolution;
+    c.output.snapshot_interval = 0.0;
+    c.output.plots = false;
+    slot = std::make_unique<Simulation>(c);
+    for (int s = 0; s < 2; ++s) slot->advance();
+    slot->find_neighbours();
+    slot->update_phases();
+    slot->predict(bench_dt);
+    double divergence = 0.0;
+    slot->assemble_pressure(bench_dt, divergence);
+  }
+  return *slot;
+}
+
+void count(benchmark::State& state, const Simulation& sim) {
+  const auto n = static_cast<std::int64_t>(sim.particles().size());
+  state.SetItemsProcessed(state.iterations() * n);
+  state.counters["particles"] = static_cast<double>(n);
+}
+
+void BM_NeighbourBuild(benchmark::State& state) {
+  Simulation& sim = scene(static_cast<int>(state.range(0)));
+  for (auto _ : state) sim.find_neighbours();
+  count(state, sim);
+  state.counters["pairs_per_particle"] = static_cast<double>(sim.neighbour_pairs()) / sim.particles().size();
+}
+
+void BM_DensityColourCorrection(benchmark::State& state) {  // psi, Eq. (6)-(8), corrective tensor
+  Simulation& sim = scene(static_cast<int>(state.range(0)));
+  for (auto _ : state) sim.update_phases();
+  count(state, sim);
+}
+
+void BM_ViscousPredictor(benchmark::State& state) {  // Eq. (13) with the nested viscous term
+  Simulation& sim = scene(static_cast<int>(state.range(0)));
+  for (auto _ : state) sim.predict(bench_dt);
+  count(state, sim);
+}
+
+void BM_PressureAssembly(benchmark::State& state) {  // div u*, Eq. (15) in CSR
+  Simulation& sim = scene(static_cast<int>(state.range(0)));
+  double divergence = 0.0;
+  for (auto _ : state) sim.assemble_pressure(bench_dt, divergence);
+  count(state, sim);
+}
+
+void BM_PressureCorrection(benchmark::State& state) {  // Eq. (16) and the rigid projection
+  Simulation& sim = scene(static_cast<int>(state.range(0)));
+  for (auto _ : state) sim.correct(bench_dt);
+  count(state, sim);
+}
+
+// The PPE solve from a zero initial guess (a cold start: the run itself warm-starts).
+void BM_PressureSolve(benchmark::State& state, isph::LinearSolverKind kind) {
+  Simulation& sim = scene(static_cast<int>(state.range(0)));
+  const auto& A = sim.pressure_system().matrix();
+  const auto& b = sim.pressure_source();
+  auto solver = isph::make_linear_solver(kind, 1e-8, 5000);
+  isph::SolveReport report;
+  for (auto _ : state) {
+    isph::Vector x = isph::Vector::Zero(b.size());
+    report = solver->solve(A, b, x);
+  }
+  count(state, sim);
+  state.counters["iterations"] = report.iterations;
+  state.counters["residual"] = report.residual;
+  state.counters["nonzeros_per_row"] = static_cast<double>(A.nonZeros()) / A.rows();
+  if (!report.converged) state.SkipWithError("the solve did not converge");
+}
+
+void resolutions(benchmark::internal::Benchmark* b) {
+  for (int r : {9, 18, 36, 72}) b->Arg(r);
+  b->ArgName("d_over_dx")->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+void resolutions_to_250k(benchmark::internal::Benchmark* b) {  // the Eigen solvers take minutes at 1M
+  for (int r : {9, 18, 36}) b->Arg(r);
+  b->ArgName("d_over_dx")->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+BENCHMARK(BM_NeighbourBuild)->Apply(resolutions);
+BENCHMARK(BM_DensityColourCorrection)->Apply(resolutions);
+BENCHMARK(BM_ViscousPredictor)->Apply(resolutions);
+BENCHMARK(BM_PressureAssembly)->Apply(resolutions);
+BENCHMARK(BM_PressureCorrection)->Apply(resolutions);
+BENCHMARK_CAPTURE(BM_PressureSolve, amg, isph::LinearSolverKind::bicgstab_amg)->Apply(resolutions);
+BENCHMARK_CAPTURE(BM_PressureSolve, ilut, isph::LinearSolverKind::bicgstab_ilut)->Apply(resolutions_to_250k);
+BENCHMARK_CAPTURE(BM_PressureSolve, jacobi, isph::LinearSolverKind::bicgstab_jacobi)->Apply(resolutions_to_250k);
+
+}  // namespace
+
+BENCHMARK_MAIN();
