@@ -67,7 +67,8 @@ inline double laplacian_weight(const Neighbourhood& nb, const Correction& c, std
                                double eta2) {
   const auto j = nb.list.index[k];
   const Vec2 rij = nb.r_ij(i, j);
-  return c.laplacian_factor[i] * nb.volume(j) * dot(rij, nb.list.gradW[k]) / (norm2(rij) + eta2);
+  const double d2 = norm2(rij) + eta2;  // zero only for the self pair with eta = 0, whose weight is 0
+  return d2 > 0.0 ? c.laplacian_factor[i] * nb.volume(j) * dot(rij, nb.list.gradW[k]) / d2 : 0.0;
 }
 
 // Eq. (20) applied to a vector field with a pair coefficient: sum_j w_ij coef_ij (u_i - u_j).

@@ -7,6 +7,7 @@
 #include <HYPRE_parcsr_ls.h>
 #include <mpi.h>
 
+#include <memory>
 #include <numeric>
 #include <vector>
 
@@ -43,11 +44,69 @@ void ensure_mpi() {
   (void)ready;
 }
 
+// A hypre IJ matrix built from the compressed rows of A.
+class HypreMatrix {
+ public:
+  explicit HypreMatrix(const SparseMatrix& A) {
+    const int n = static_cast<int>(A.rows());
+    rows_.resize(n);
+    std::iota(rows_.begin(), rows_.end(), 0);
+    counts_.resize(n);
+    for (int i = 0; i < n; ++i) counts_[i] = A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i];
+    HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &ij_);
+    HYPRE_IJMatrixSetObjectType(ij_, HYPRE_PARCSR);
+    HYPRE_IJMatrixSetRowSizes(ij_, counts_.data());
+    HYPRE_IJMatrixInitialize(ij_);
+    HYPRE_IJMatrixSetValues(ij_, n, counts_.data(), rows_.data(), A.innerIndexPtr(), A.valuePtr());
+    HYPRE_IJMatrixAssemble(ij_);
+    HYPRE_IJMatrixGetObject(ij_, reinterpret_cast<void**>(&parcsr_));
+  }
+  ~HypreMatrix() { HYPRE_IJMatrixDestroy(ij_); }
+  HypreMatrix(const HypreMatrix&) = delete;
+  HypreMatrix& operator=(const HypreMatrix&) = delete;
+  HYPRE_ParCSRMatrix parcsr() const { return parcsr_; }
+
+ private:
+  HYPRE_IJMatrix ij_;
+  HYPRE_ParCSRMatrix parcsr_;
+  std::vector<HYPRE_BigInt> rows_;
+  std::vector<HYPRE_Int> counts_;
+};
+
+class HypreVector {
+ public:
+  HypreVector(int n, const double* values) {
+    HYPRE_IJVectorCreate(MPI_COMM_WORLD, 0, n - 1, &ij_);
+    HYPRE_IJVectorSetObjectType(ij_, HYPRE_PARCSR);
+    HYPRE_IJVectorInitialize(ij_);
+    rows_.resize(n);
+    std::iota(rows_.begin(), rows_.end(), 0);
+    HYPRE_IJVectorSetValues(ij_, n, rows_.data(), values);
+    HYPRE_IJVectorAssemble(ij_);
+    HYPRE_IJVectorGetObject(ij_, reinterpret_cast<void**>(&par_));
+  }
+  ~HypreVector() { HYPRE_IJVectorDestroy(ij_); }
+  HypreVector(const HypreVector&) = delete;
+  HypreVector& operator=(const HypreVector&) = delete;
+  HYPRE_ParVector par() const { return par_; }
+  void get(double* values) { HYPRE_IJVectorGetValues(ij_, static_cast<HYPRE_Int>(rows_.size()), rows_.data(), values); }
+
+ private:
+  HYPRE_IJVector ij_;
+  HYPRE_ParVector par_;
+  std::vector<HYPRE_BigInt> rows_;
+};
+
+// The Krylov solver calls this instead of BoomerAMG's setup: the hierarchy is set up by refresh() and
+// reused while it keeps the iteration count low (the matrix changes little from one step to the next).
+HYPRE_Int keep_hierarchy(HYPRE_Solver, HYPRE_ParCSRMatrix, HYPRE_ParVector, HYPRE_ParVector) { return 0; }
+
 class HypreBiCGSTAB final : public LinearSolver {
  public:
   HypreBiCGSTAB(double tolerance, int max_iterations) : tolerance_(tolerance), max_iterations_(max_iterations) {
     ensure_mpi();
   }
+  ~HypreBiCGSTAB() override { release(); }
 
   SolveReport solve(const SparseMatrix& A, const Vector& b, Vector& x) override {
     const int n = static_cast<int>(A.rows());
@@ -55,74 +114,76 @@ class HypreBiCGSTAB final : public LinearSolver {
       x.setZero();
       return {true, 0, 0.0};
     }
-    rows_.resize(n);
-    std::iota(rows_.begin(), rows_.end(), 0);
-    counts_.resize(n);
-    for (int i = 0; i < n; ++i) counts_[i] = A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i];
-
-    HYPRE_IJMatrix ij;
-    HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &ij);
-    HYPRE_IJMatrixSetObjectType(ij, HYPRE_PARCSR);
-    HYPRE_IJMatrixSetRowSizes(ij, counts_.data());
-    HYPRE_IJMatrixInitialize(ij);
-    HYPRE_IJMatrixSetValues(ij, n, counts_.data(), rows_.data(), A.innerIndexPtr(), A.valuePtr());
-    HYPRE_IJMatrixAssemble(ij);
-    HYPRE_ParCSRMatrix parcsr;
-    HYPRE_IJMatrixGetObject(ij, reinterpret_cast<void**>(&parcsr));
-
-    HYPRE_IJVector ib = make_vector(n, b.data()), ix = make_vector(n, x.data());
-    HYPRE_ParVector pb, px;
-    HYPRE_IJVectorGetObject(ib, reinterpret_cast<void**>(&pb));
-    HYPRE_IJVectorGetObject(ix, reinterpret_cast<void**>(&px));
-
-    HYPRE_Solver amg, krylov;
-    HYPRE_BoomerAMGCreate(&amg);
-    HYPRE_BoomerAMGSetCoarsenType(amg, 10);  // HMIS
-    HYPRE_BoomerAMGSetInterpType(amg, 6);    // extended+i
-    HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
-    HYPRE_BoomerAMGSetStrongThreshold(amg, 0.25);
-    HYPRE_BoomerAMGSetRelaxType(amg, 6);  // hybrid symmetric Gauss-Seidel
-    HYPRE_BoomerAMGSetNumSweeps(amg, 1);
-    HYPRE_BoomerAMGSetMaxIter(amg, 1);
-    HYPRE_BoomerAMGSetTol(amg, 0.0);
-    HYPRE_BoomerAMGSetPrintLevel(amg, 0);
-    HYPRE_ParCSRBiCGSTABCreate(MPI_COMM_WORLD, &krylov);
-    HYPRE_ParCSRBiCGSTABSetTol(krylov, tolerance_);
-    HYPRE_ParCSRBiCGSTABSetMaxIter(krylov, max_iterations_);
-    HYPRE_ParCSRBiCGSTABSetPrecond(krylov, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, amg);
-    HYPRE_ParCSRBiCGSTABSetup(krylov, parcsr, pb, px);
-    const HYPRE_Int status = HYPRE_ParCSRBiCGSTABSolve(krylov, parcsr, pb, px);
-    HYPRE_Int iterations = 0;
-    double residual = 0.0;
-    HYPRE_ParCSRBiCGSTABGetNumIterations(krylov, &iterations);
-    HYPRE_ParCSRBiCGSTABGetFinalRelativeResidualNorm(krylov, &residual);
-    HYPRE_IJVectorGetValues(ix, n, rows_.data(), x.data());
-
-    HYPRE_ParCSRBiCGSTABDestroy(krylov);
-    HYPRE_BoomerAMGDestroy(amg);
-    HYPRE_IJVectorDestroy(ib);
-    HYPRE_IJVectorDestroy(ix);
-    HYPRE_IJMatrixDestroy(ij);
-    HYPRE_ClearAllErrors();
-    const bool converged = status == 0 && residual <= tolerance_ && x.allFinite();
-    return {converged, static_cast<int>(iterations), residual};
+    if (n != size_) release();
+    size_ = n;
+    matrix_ = std::make_shared<HypreMatrix>(A);
+    if (!hierarchy_matrix_ || steps_on_hierarchy_ >= max_reuse) refresh(b, x);
+    SolveReport report = run(b, x);
+    // A hierarchy that has aged (more iterations than right after its setup, or no convergence) is rebuilt
+    // on this step's matrix and the solve repeated.
+    if (steps_on_hierarchy_ > 0 && (!report.converged || report.iterations > fresh_iterations_ + 2)) {
+      refresh(b, x);
+      report = run(b, x);
+    }
+    if (steps_on_hierarchy_ == 0) fresh_iterations_ = report.iterations;
+    ++steps_on_hierarchy_;
+    return report;
   }
 
  private:
-  HYPRE_IJVector make_vector(int n, const double* values) {
-    HYPRE_IJVector v;
-    HYPRE_IJVectorCreate(MPI_COMM_WORLD, 0, n - 1, &v);
-    HYPRE_IJVectorSetObjectType(v, HYPRE_PARCSR);
-    HYPRE_IJVectorInitialize(v);
-    HYPRE_IJVectorSetValues(v, n, rows_.data(), values);
-    HYPRE_IJVectorAssemble(v);
-    return v;
+  static constexpr int max_reuse = 20;  // steps on one AMG hierarchy at the most
+
+  // Build a new BoomerAMG hierarchy on this step's matrix (hypre keeps a pointer to its fine level, so the
+  // matrix is kept alive with the hierarchy).
+  void refresh(const Vector& b, Vector& x) {
+    release();
+    hierarchy_matrix_ = matrix_;
+    HYPRE_BoomerAMGCreate(&amg_);
+    HYPRE_BoomerAMGSetCoarsenType(amg_, 10);  // HMIS
+    HYPRE_BoomerAMGSetInterpType(amg_, 6);    // extended+i
+    HYPRE_BoomerAMGSetPMaxElmts(amg_, 4);
+    HYPRE_BoomerAMGSetStrongThreshold(amg_, 0.25);
+    HYPRE_BoomerAMGSetRelaxType(amg_, 6);  // hybrid symmetric Gauss-Seidel
+    HYPRE_BoomerAMGSetNumSweeps(amg_, 1);
+    HYPRE_BoomerAMGSetMaxIter(amg_, 1);
+    HYPRE_BoomerAMGSetTol(amg_, 0.0);
+    HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
+    HypreVector hb(size_, b.data()), hx(size_, x.data());
+    HYPRE_BoomerAMGSetup(amg_, hierarchy_matrix_->parcsr(), hb.par(), hx.par());
+    HYPRE_ParCSRBiCGSTABCreate(MPI_COMM_WORLD, &krylov_);
+    HYPRE_ParCSRBiCGSTABSetTol(krylov_, tolerance_);
+    HYPRE_ParCSRBiCGSTABSetMaxIter(krylov_, max_iterations_);
+    HYPRE_ParCSRBiCGSTABSetPrecond(krylov_, HYPRE_BoomerAMGSolve, keep_hierarchy, amg_);
+    steps_on_hierarchy_ = 0;
+  }
+
+  SolveReport run(const Vector& b, Vector& x) {
+    HypreVector hb(size_, b.data()), hx(size_, x.data());
+    HYPRE_ParCSRBiCGSTABSetup(krylov_, matrix_->parcsr(), hb.par(), hx.par());
+    const HYPRE_Int status = HYPRE_ParCSRBiCGSTABSolve(krylov_, matrix_->parcsr(), hb.par(), hx.par());
+    HYPRE_Int iterations = 0;
+    double residual = 0.0;
+    HYPRE_ParCSRBiCGSTABGetNumIterations(krylov_, &iterations);
+    HYPRE_ParCSRBiCGSTABGetFinalRelativeResidualNorm(krylov_, &residual);
+    hx.get(x.data());
+    HYPRE_ClearAllErrors();
+    return {status == 0 && residual <= tolerance_ && x.allFinite(), static_cast<int>(iterations), residual};
+  }
+
+  void release() {
+    if (krylov_) HYPRE_ParCSRBiCGSTABDestroy(krylov_);
+    if (amg_) HYPRE_BoomerAMGDestroy(amg_);
+    krylov_ = nullptr;
+    amg_ = nullptr;
+    hierarchy_matrix_.reset();
   }
 
   double tolerance_;
   int max_iterations_;
-  std::vector<HYPRE_BigInt> rows_;
-  std::vector<HYPRE_Int> counts_;
+  int size_ = 0;
+  int steps_on_hierarchy_ = 0, fresh_iterations_ = 0;
+  HYPRE_Solver amg_ = nullptr, krylov_ = nullptr;
+  std::shared_ptr<HypreMatrix> hierarchy_matrix_, matrix_;
 };
 
 }  // namespace
