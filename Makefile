@@ -4,7 +4,7 @@ MAKEFLAGS += --no-print-directory
 DEMO_DIR ?= results/demo
 DEMO_RESOLUTION ?= 8
 
-.PHONY: deps build test demo clean
+.PHONY: deps build test demo bench clean
 
 deps:
 	@bash tools/install-deps.sh
@@ -22,6 +22,11 @@ demo: build
 	./build/isph run cases/paper/C100.toml --out $(DEMO_DIR) \
 	    --set numerics.resolution=$(DEMO_RESOLUTION) --set numerics.end_time=40
 	@/usr/bin/python3 tools/table2.py C100=$(DEMO_DIR)
+
+bench: deps
+	@cmake --preset release >/dev/null
+	@cmake --build build --target isph isph_bench -j $(JOBS)
+	@/usr/bin/python3 tools/bench.py
 
 clean:
 	rm -rf build build-debug build-asan

@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""Benchmarks of isph, written to results/bench/.
+
+  phases.json   Google Benchmark output of build/isph_bench (each phase at d/dx = 9, 18, 36, 72)
+  scaling.csv   time per step and peak memory per particle of short runs at those resolutions
+  run.json      the whole-run benchmark: C100 at d/dx = 18 from t = 0 to 40 (its summary.json)
+  table.md      all of it as tables
+
+usage: bench.py [--quick]   (--quick: skip the whole run and the 1M-particle sizes)
+"""
+import json
+import math
+import pathlib
+import resource
+import subprocess
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+OUT = ROOT / "results" / "bench"
+ISPH = ROOT / "build" / "isph"
+RESOLUTIONS = [9, 18, 36, 72]
+
+
+def run_phases(quick):
+    out = OUT / "phases.json"
+    flt = "d_over_dx:(9|18|36)$" if quick else "."
+    subprocess.run([str(ROOT / "build" / "isph_bench"), f"--benchmark_filter={flt}",
+                    f"--benchmark_out={out}", "--benchmark_out_format=json",
+                    "--benchmark_min_time=0.2"], check=True)
+    return json.loads(out.read_text())["benchmarks"]
+
+
+def short_run(resolution, steps):
+    """Time per step (phase times, set-up excluded) and peak memory of a short C100 run."""
+    directory = OUT / f"scaling_r{resolution}"
+    cmd = [str(ISPH), "run", str(ROOT / "cases/paper/C100.toml"), "--out", str(directory),
+           "--set", f"numerics.resolution={resolution}", "--set", f"numerics.max_steps={steps}",
+           "--set", "output.snapshot_interval=0", "--set", "output.plots=false"]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss  # largest child so far: runs grow
+    summary = json.loads((directory / "summary.json").read_text())
+    phases = summary["phase_seconds"]
+    step_seconds = sum(phases[k] for k in ("neighbours", "operators", "assembly", "solve")) / summary["steps"]
+    return {"resolution": resolution, "particles": summary["particles"], "steps": summary["steps"],
+            "seconds_per_step": step_seconds, "peak_bytes_per_particle": 1024.0 * peak_kib / summary["particles"]}
+
+
+def fit_exponent(rows):
+    xs = [math.log(r["particles"]) for r in rows]
+    ys = [math.log(r["seconds_per_step"]) for r in rows]
+    n = len(xs)
+    mx, my = sum(xs) / n, sum(ys) / n
+    return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+
+
+def main(argv):
+    quick = "--quick" in argv
+    OUT.mkdir(parents=True, exist_ok=True)
+    lines = ["# isph benchmarks", ""]
+    phases = run_phases(quick)
+    lines += ["## Phases (ms per call, real time)", "", "| benchmark | d/dx | particles | ms | extra |", "|---|---|---|---|---|"]
+    for b in phases:
+        name, _, arg = b["name"].partition("/d_over_dx:")
+        extra = ", ".join(f"{k}={b[k]:.3g}" for k in ("iterations", "residual", "pairs_per_particle") if k in b)
+        lines.append(f"| {name} | {arg.split('/')[0]} | {b.get('particles', 0):.0f} | {b['real_time']:.2f} | {extra} |")
+
+    rows = [short_run(r, 20) for r in (RESOLUTIONS[:3] if quick else RESOLUTIONS)]
+    with open(OUT / "scaling.csv", "w") as f:
+        f.write("resolution,particles,seconds_per_step,peak_bytes_per_particle\n")
+        for r in rows:
+            f.write(f"{r['resolution']},{r['particles']},{r['seconds_per_step']:.5f},{r['peak_bytes_per_particle']:.0f}\n")
+    lines += ["", "## Scaling (C100 box, 20 steps from rest; time per step excludes set-up and output)", "",
+              "| d/dx | particles | s per step | particle-steps/s | peak bytes/particle |", "|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['resolution']} | {r['particles']} | {r['seconds_per_step']:.4f} | "
+                     f"{r['particles'] / r['seconds_per_step']:.3g} | {r['peak_bytes_per_particle']:.0f} |")
+    lines += ["", f"Fitted exponent of time per step against N: {fit_exponent(rows):.3f}"]
+
+    if not quick:
+        directory = OUT / "run_C100_r18"
+        subprocess.run([str(ISPH), "run", str(ROOT / "cases/paper/C100.toml"), "--out", str(directory),
+                        "--set", "output.snapshot_interval=0", "--set", "output.plots=false"], check=True)
+        summary = json.loads((directory / "summary.json").read_text())
+        (OUT / "run.json").write_text(json.dumps(summary, indent=1))
+        lines += ["", "## Whole run: C100 at d/dx = 18, t = 0 to 40", "",
+                  f"{summary['particles']} particles, {summary['steps']} steps, wall {summary['wall_seconds']:.1f} s, "
+                  f"{summary['particle_steps_per_second']:.3g} particle-steps/s, t at y = 6 {summary['t_at_y6']:.4f}, "
+                  f"u_y at y = 6 {summary['uy_at_y6']:.4f}",
+                  "", "phase seconds: " + ", ".join(f"{k} {v:.1f}" for k, v in summary["phase_seconds"].items())]
+    (OUT / "table.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
