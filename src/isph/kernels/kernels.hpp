@@ -1,5 +1,6 @@
 #pragma once
 // Smoothing kernels in 2D as small value types: W(r), dW/dr(r) and the support radius.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <variant>
@@ -10,18 +11,19 @@ namespace isph {
 
 // Quintic spline (Morris et al. 1997), support 3h.
 struct QuinticSpline {
-  double h;
+  explicit QuinticSpline(double h_) : h(h_), inv_h(1.0 / h_), norm(7.0 / (478.0 * std::numbers::pi * h_ * h_)) {}
+  double h, inv_h, norm;  // norm: the 2D normalisation sigma / h^2
   double support() const { return 3.0 * h; }
-  double sigma() const { return 7.0 / (478.0 * std::numbers::pi * h * h); }
+  double sigma() const { return norm; }
   double W(double r) const {
-    const double q = r / h;
+    const double q = r * inv_h;
     const double a = std::max(3.0 - q, 0.0), b = std::max(2.0 - q, 0.0), c = std::max(1.0 - q, 0.0);
-    return sigma() * (p5(a) - 6.0 * p5(b) + 15.0 * p5(c));
+    return norm * (p5(a) - 6.0 * p5(b) + 15.0 * p5(c));
   }
   double dW(double r) const {
-    const double q = r / h;
+    const double q = r * inv_h;
     const double a = std::max(3.0 - q, 0.0), b = std::max(2.0 - q, 0.0), c = std::max(1.0 - q, 0.0);
-    return -5.0 * sigma() / h * (p4(a) - 6.0 * p4(b) + 15.0 * p4(c));
+    return -5.0 * norm * inv_h * (p4(a) - 6.0 * p4(b) + 15.0 * p4(c));
   }
 
  private:
@@ -31,39 +33,41 @@ struct QuinticSpline {
 
 // Cubic B-spline (Monaghan & Lattanzio 1985), support 2h.
 struct CubicSpline {
-  double h;
+  explicit CubicSpline(double h_) : h(h_), inv_h(1.0 / h_), norm(10.0 / (7.0 * std::numbers::pi * h_ * h_)) {}
+  double h, inv_h, norm;
   double support() const { return 2.0 * h; }
-  double sigma() const { return 10.0 / (7.0 * std::numbers::pi * h * h); }
+  double sigma() const { return norm; }
   double W(double r) const {
-    const double q = r / h;
-    if (q < 1.0) return sigma() * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    if (q < 2.0) return sigma() * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
+    const double q = r * inv_h;
+    if (q < 1.0) return norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2.0) return norm * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
     return 0.0;
   }
   double dW(double r) const {
-    const double q = r / h;
-    if (q < 1.0) return sigma() / h * (-3.0 * q + 2.25 * q * q);
-    if (q < 2.0) return -sigma() / h * 0.75 * (2.0 - q) * (2.0 - q);
+    const double q = r * inv_h;
+    if (q < 1.0) return norm * inv_h * (-3.0 * q + 2.25 * q * q);
+    if (q < 2.0) return -norm * inv_h * 0.75 * (2.0 - q) * (2.0 - q);
     return 0.0;
   }
 };
 
 // Wendland C2 (Wendland 1995), support 2h.
 struct WendlandC2 {
-  double h;
+  explicit WendlandC2(double h_) : h(h_), inv_h(1.0 / h_), norm(7.0 / (4.0 * std::numbers::pi * h_ * h_)) {}
+  double h, inv_h, norm;
   double support() const { return 2.0 * h; }
-  double sigma() const { return 7.0 / (4.0 * std::numbers::pi * h * h); }
+  double sigma() const { return norm; }
   double W(double r) const {
-    const double q = r / h;
+    const double q = r * inv_h;
     if (q >= 2.0) return 0.0;
     const double a = 1.0 - 0.5 * q;
-    return sigma() * a * a * a * a * (2.0 * q + 1.0);
+    return norm * a * a * a * a * (2.0 * q + 1.0);
   }
   double dW(double r) const {
-    const double q = r / h;
+    const double q = r * inv_h;
     if (q >= 2.0) return 0.0;
     const double a = 1.0 - 0.5 * q;
-    return sigma() / h * (-5.0 * q) * a * a * a;
+    return norm * inv_h * (-5.0 * q) * a * a * a;
   }
 };
 

@@ -5,7 +5,9 @@
 
 namespace isph {
 
-void CellGrid::reset(Vec2 lo, Vec2 hi, double cell_size) {
+void CellGrid::reset(Vec2 lo, Vec2 hi, double search_radius, int subdivisions) {
+  const double cell_size = search_radius / subdivisions;
+  reach_ = subdivisions;
   lo_ = lo;
   nx_ = std::max(1, static_cast<int>(std::floor((hi.x - lo.x) / cell_size)));
   ny_ = std::max(1, static_cast<int>(std::floor((hi.y - lo.y) / cell_size)));

@@ -10,8 +10,9 @@ namespace isph {
 
 class CellGrid {
  public:
-  // Cells of side >= cell_size covering [lo, hi].
-  void reset(Vec2 lo, Vec2 hi, double cell_size);
+  // Cells of side >= search_radius / subdivisions covering [lo, hi]; a query scans `subdivisions` cells
+  // on each side, so finer cells test fewer candidates per particle.
+  void reset(Vec2 lo, Vec2 hi, double search_radius, int subdivisions = 1);
   void bin(const std::vector<Vec2>& points);
 
   int nx() const { return nx_; }
@@ -23,13 +24,13 @@ class CellGrid {
   std::int32_t start(int c) const { return cell_start_[c]; }
   const std::vector<std::int32_t>& sorted() const { return sorted_; }
 
-  // Visit every point in the 3x3 block of cells around p.
+  // Visit every point in the block of cells within the search radius of p's cell.
   template <class F>
   void for_each_near(Vec2 p, F&& f) const {
     const int cx = cell_x(p), cy = cell_y(p);
-    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny_ - 1); ++y) {
+    for (int y = std::max(cy - reach_, 0); y <= std::min(cy + reach_, ny_ - 1); ++y) {
       const int row = y * nx_;
-      const int c0 = row + std::max(cx - 1, 0), c1 = row + std::min(cx + 1, nx_ - 1);
+      const int c0 = row + std::max(cx - reach_, 0), c1 = row + std::min(cx + reach_, nx_ - 1);
       for (std::int32_t k = cell_start_[c0]; k < cell_start_[c1 + 1]; ++k) f(sorted_[k]);
     }
   }
@@ -37,7 +38,7 @@ class CellGrid {
  private:
   Vec2 lo_;
   Vec2 inv_size_{1.0, 1.0};
-  int nx_ = 0, ny_ = 0;
+  int nx_ = 0, ny_ = 0, reach_ = 1;
   std::vector<std::int32_t> cell_start_, sorted_, cell_index_, cursor_;
 };
 

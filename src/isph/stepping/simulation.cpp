@@ -61,7 +61,7 @@ Simulation::Simulation(Case config)
   pinned_ = pinned_id_;
 
   const double s = kernel_.support();
-  grid_.reset({-s, -s}, {config_.domain.width + s, config_.domain.height + s}, s);
+  grid_.reset({-s, -s}, {config_.domain.width + s, config_.domain.height + s}, s, 2);
   points_.n_real = n;
   points_.position.assign(n, {});
   points_.parent.resize(n);
