@@ -4,7 +4,7 @@ MAKEFLAGS += --no-print-directory
 DEMO_DIR ?= results/demo
 DEMO_RESOLUTION ?= 8
 
-.PHONY: deps build test demo bench clean
+.PHONY: deps build test demo bench study convergence sensitivity clean
 
 deps:
 	@bash tools/install-deps.sh
@@ -27,6 +27,15 @@ bench: deps
 	@cmake --preset release >/dev/null
 	@cmake --build build --target isph isph_bench -j $(JOBS)
 	@/usr/bin/python3 tools/bench.py
+
+study: build
+	@/usr/bin/python3 tools/study.py paper
+
+convergence: build
+	@/usr/bin/python3 tools/study.py convergence
+
+sensitivity: build
+	@/usr/bin/python3 tools/study.py sensitivity
 
 clean:
 	rm -rf build build-debug build-asan

@@ -6,7 +6,8 @@
   run.json      the whole-run benchmark: C100 at d/dx = 18 from t = 0 to 40 (its summary.json)
   table.md      all of it as tables
 
-usage: bench.py [--quick]   (--quick: skip the whole run and the 1M-particle sizes)
+usage: bench.py [--quick] [--no-run]   (--quick: skip the whole run and the 1M-particle sizes;
+                                        --no-run: skip the whole run)
 """
 import json
 import math
@@ -76,7 +77,7 @@ def main(argv):
                      f"{r['particles'] / r['seconds_per_step']:.3g} | {r['peak_bytes_per_particle']:.0f} |")
     lines += ["", f"Fitted exponent of time per step against N: {fit_exponent(rows):.3f}"]
 
-    if not quick:
+    if not quick and "--no-run" not in argv:
         directory = OUT / "run_C100_r18"
         subprocess.run([str(ISPH), "run", str(ROOT / "cases/paper/C100.toml"), "--out", str(directory),
                         "--set", "output.snapshot_interval=0", "--set", "output.plots=false"], check=True)

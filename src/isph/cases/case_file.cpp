@@ -260,6 +260,8 @@ std::vector<KeySpec> make_keys() {
           "the run stops after this many steps; 0: no limit"),
       key("snapshot_interval", &O::snapshot_interval, time, non_negative,
           "time between VTK snapshots; 0: none"),
+      key("snapshot_at_y", &O::snapshot_at_y, "d", std::nullopt,
+          "write one more snapshot when the first body's centre first reaches this height (Fig. 3-4); < 0: none"),
       key("plots", &O::plots, "", std::nullopt, "draw the plots at the end of the run"),
       key("progress_interval", &O::progress_interval, "s", non_negative,
           "wall seconds between progress lines"),

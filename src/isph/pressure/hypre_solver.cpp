@@ -61,7 +61,11 @@ class HypreMatrix {
     HYPRE_IJMatrixAssemble(ij_);
     HYPRE_IJMatrixGetObject(ij_, reinterpret_cast<void**>(&parcsr_));
   }
-  ~HypreMatrix() { HYPRE_IJMatrixDestroy(ij_); }
+  ~HypreMatrix() {
+    int finalised = 0;
+    MPI_Finalized(&finalised);
+    if (!finalised) HYPRE_IJMatrixDestroy(ij_);
+  }
   HypreMatrix(const HypreMatrix&) = delete;
   HypreMatrix& operator=(const HypreMatrix&) = delete;
   HYPRE_ParCSRMatrix parcsr() const { return parcsr_; }
@@ -171,6 +175,9 @@ class HypreBiCGSTAB final : public LinearSolver {
   }
 
   void release() {
+    int finalised = 0;
+    MPI_Finalized(&finalised);
+    if (finalised) return;  // a solver outliving MPI (a static at exit): the process is ending anyway
     if (krylov_) HYPRE_ParCSRBiCGSTABDestroy(krylov_);
     if (amg_) HYPRE_BoomerAMGDestroy(amg_);
     krylov_ = nullptr;

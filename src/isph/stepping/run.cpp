@@ -72,12 +72,12 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
   HistoryCsv history(options.directory / "history.csv", c.bodies.size());
   std::optional<VtkSeries> snapshots;
   PhaseTimes output_time;
-  if (c.output.snapshot_interval > 0.0) snapshots.emplace(options.directory);
+  if (c.output.snapshot_interval > 0.0 || c.output.snapshot_at_y >= 0.0) snapshots.emplace(options.directory);
   double next_snapshot = 0.0;
   CrossingTracker y6;
   const Vec2 start_centre = sim.bodies().empty() ? Vec2{} : sim.bodies()[0].state.centre;
   if (!sim.bodies().empty()) y6.observe(0.0, start_centre.y, 0.0);
-  bool lateral_open = true;
+  bool lateral_open = true, height_snapshot_done = false;
   double ppe_iterations = 0.0, driving = 0.0;
   auto last_progress = Clock::now();
 
@@ -112,10 +112,8 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
   };
 
   try {
-    if (snapshots) {
-      write_snapshot();
-      next_snapshot += c.output.snapshot_interval;
-    }
+    if (snapshots) write_snapshot();
+    next_snapshot += c.output.snapshot_interval;
     while (sim.time() < c.numerics.end_time - 1e-12 &&
            (c.numerics.max_steps == 0 || sim.steps() < c.numerics.max_steps)) {
       const StepRecord r = sim.advance();
@@ -132,8 +130,12 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
           summary.max_lateral_drift =
               std::max(summary.max_lateral_drift, std::abs(b.centre.x - start_centre.x));
         driving += sim.driving_force(0);
+        if (snapshots && c.output.snapshot_at_y >= 0.0 && !height_snapshot_done && b.centre.y <= c.output.snapshot_at_y) {
+          write_snapshot();
+          height_snapshot_done = true;
+        }
       }
-      if (snapshots && sim.time() >= next_snapshot - 1e-9) {
+      if (snapshots && c.output.snapshot_interval > 0.0 && sim.time() >= next_snapshot - 1e-9) {
         write_snapshot();
         while (next_snapshot <= sim.time() + 1e-9) next_snapshot += c.output.snapshot_interval;
       }
