@@ -85,6 +85,7 @@ struct NumericsConfig {
   LinearSolverKind ppe_solver = LinearSolverKind::bicgstab_amg;
   double ppe_tolerance = 1e-8;
   int ppe_max_iterations = 2000;
+  int ppe_amg_reuse = 20;        // steps one BoomerAMG hierarchy may serve (1: a new one every step)
   int reorder_interval = 20;     // steps between reorderings of particles by cell
   int max_steps = 0;             // 0: no limit
 };

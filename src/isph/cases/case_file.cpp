@@ -254,6 +254,8 @@ std::vector<KeySpec> make_keys() {
       key("ppe_tolerance", &N::ppe_tolerance, "", Range{0.0, 1.0, false, false},
           "relative residual of the PPE"),
       key("ppe_max_iterations", &N::ppe_max_iterations, "", at_least(1), "iterations before the solve fails"),
+      key("ppe_amg_reuse", &N::ppe_amg_reuse, "steps", at_least(1),
+          "steps one BoomerAMG hierarchy may serve before it is rebuilt (bicgstab-amg); 1: every step"),
       key("reorder_interval", &N::reorder_interval, "steps", at_least(1),
           "steps between reorderings by cell"),
       key("max_steps", &N::max_steps, "steps", at_least(0),

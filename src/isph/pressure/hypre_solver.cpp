@@ -107,7 +107,8 @@ HYPRE_Int keep_hierarchy(HYPRE_Solver, HYPRE_ParCSRMatrix, HYPRE_ParVector, HYPR
 
 class HypreBiCGSTAB final : public LinearSolver {
  public:
-  HypreBiCGSTAB(double tolerance, int max_iterations) : tolerance_(tolerance), max_iterations_(max_iterations) {
+  HypreBiCGSTAB(double tolerance, int max_iterations, int reuse)
+      : tolerance_(tolerance), max_iterations_(max_iterations), max_reuse_(reuse) {
     ensure_mpi();
   }
   ~HypreBiCGSTAB() override { release(); }
@@ -121,7 +122,7 @@ class HypreBiCGSTAB final : public LinearSolver {
     if (n != size_) release();
     size_ = n;
     matrix_ = std::make_shared<HypreMatrix>(A);
-    if (!hierarchy_matrix_ || steps_on_hierarchy_ >= max_reuse) refresh(b, x);
+    if (!hierarchy_matrix_ || steps_on_hierarchy_ >= max_reuse_) refresh(b, x);
     SolveReport report = run(b, x);
     // A hierarchy that has aged (more iterations than right after its setup, or no convergence) is rebuilt
     // on this step's matrix and the solve repeated.
@@ -135,7 +136,6 @@ class HypreBiCGSTAB final : public LinearSolver {
   }
 
  private:
-  static constexpr int max_reuse = 20;  // steps on one AMG hierarchy at the most
 
   // Build a new BoomerAMG hierarchy on this step's matrix (hypre keeps a pointer to its fine level, so the
   // matrix is kept alive with the hierarchy).
@@ -187,6 +187,7 @@ class HypreBiCGSTAB final : public LinearSolver {
 
   double tolerance_;
   int max_iterations_;
+  int max_reuse_;  // steps on one AMG hierarchy at the most
   int size_ = 0;
   int steps_on_hierarchy_ = 0, fresh_iterations_ = 0;
   HYPRE_Solver amg_ = nullptr, krylov_ = nullptr;
@@ -195,8 +196,8 @@ class HypreBiCGSTAB final : public LinearSolver {
 
 }  // namespace
 
-std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterations) {
-  return std::make_unique<HypreBiCGSTAB>(tolerance, max_iterations);
+std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterations, int amg_reuse) {
+  return std::make_unique<HypreBiCGSTAB>(tolerance, max_iterations, amg_reuse);
 }
 
 }  // namespace isph
@@ -206,7 +207,7 @@ std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterat
 #include "isph/core/errors.hpp"
 
 namespace isph {
-std::unique_ptr<LinearSolver> make_hypre_solver(double, int) {
+std::unique_ptr<LinearSolver> make_hypre_solver(double, int, int) {
   throw InputError("numerics.ppe_solver = \"bicgstab-amg\": this isph was built without hypre (libhypre-dev)");
 }
 }  // namespace isph

@@ -6,6 +6,6 @@
 namespace isph {
 
 // BiCGSTAB preconditioned by one BoomerAMG V-cycle (hypre); throws InputError if isph was built without hypre.
-std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterations);
+std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterations, int amg_reuse);
 
 }  // namespace isph

@@ -31,12 +31,13 @@ class EigenBiCGSTAB final : public LinearSolver {
 
 }  // namespace
 
-std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind, double tolerance, int max_iterations) {
+std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind, double tolerance, int max_iterations,
+                                                 int amg_reuse) {
   switch (kind) {
     case LinearSolverKind::bicgstab_jacobi:
       return std::make_unique<EigenBiCGSTAB<Eigen::DiagonalPreconditioner<double>>>(tolerance, max_iterations);
     case LinearSolverKind::bicgstab_amg:
-      return make_hypre_solver(tolerance, max_iterations);
+      return make_hypre_solver(tolerance, max_iterations, amg_reuse);
     case LinearSolverKind::bicgstab_ilut:
       break;
   }

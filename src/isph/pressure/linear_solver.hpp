@@ -24,6 +24,8 @@ class LinearSolver {
   virtual SolveReport solve(const SparseMatrix& A, const Vector& b, Vector& x) = 0;
 };
 
-std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind, double tolerance, int max_iterations);
+// amg_reuse: steps one AMG hierarchy may serve (bicgstab-amg only).
+std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind, double tolerance, int max_iterations,
+                                                 int amg_reuse = 20);
 
 }  // namespace isph

@@ -39,7 +39,7 @@ Simulation::Simulation(Case config)
       particles_(make_layout(config_)),
       walls_(std::make_unique<MirrorBox>(config_.domain.width, config_.domain.height)),
       solver_(make_linear_solver(config_.numerics.ppe_solver, config_.numerics.ppe_tolerance,
-                                 config_.numerics.ppe_max_iterations)),
+                                 config_.numerics.ppe_max_iterations, config_.numerics.ppe_amg_reuse)),
       kernel_(config_.numerics.kernel, config_.h()),
       colour_kernel_(config_.numerics.colour_kernel, config_.h()) {
   if (colour_kernel_.support() > kernel_.support() + 1e-12)
