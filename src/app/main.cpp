@@ -21,13 +21,19 @@ std::string optional_number(const std::optional<double>& v, const char* format) 
   return v ? fmt::format(fmt::runtime(format), *v) : std::string("never");
 }
 
-void print_summary(const isph::RunSummary& s, const std::filesystem::path& dir) {
+void print_summary(const isph::RunSummary& s, const isph::Case& c, const std::filesystem::path& dir) {
   fmt::print("case {}: {} particles ({} solid), d/dx = {:g}, {} steps to t = {:.3f}\n", s.case_name, s.particles,
              s.solid_particles, s.resolution, s.steps, s.end_time);
   fmt::print("  t at y = 6:   {}\n  u_y at y = 6: {}\n", optional_number(s.t_at_y6, "{:.4f}"),
              optional_number(s.uy_at_y6, "{:.4f}"));
   fmt::print("  max |x - x0| before y = 1: {:.4f}; mean driving force (1 - 1/rho) over the solid: {:.4f}\n",
              s.max_lateral_drift, s.driving_force_mean);
+  double body_area = 0.0;
+  for (const auto& b : c.bodies) body_area += 0.25 * 3.14159265358979 * b.diameter * b.diameter;
+  const double solid_area = static_cast<double>(s.solid_particles) / static_cast<double>(s.particles) *
+                            c.domain.width * c.domain.height;  // each particle stands for box area / N
+  fmt::print("  solid area (solid share of the box) {:.4f} against the bodies' {:.4f} ({:+.1f} %)\n", solid_area,
+             body_area, 100.0 * (solid_area / body_area - 1.0));
   fmt::print("  wall time {:.1f} s, {:.3g} particle-steps/s, {:.1f} PPE iterations per step\n", s.wall_seconds,
              s.particle_steps_per_second, s.ppe_iterations_mean);
   fmt::print("  output in {}\n", dir.string());
@@ -71,7 +77,7 @@ int main(int argc, char** argv) {
     options.directory = out_dir.empty() ? std::filesystem::path("results") / c.name : std::filesystem::path(out_dir);
     options.progress = isatty(STDERR_FILENO) != 0;
     const isph::RunSummary s = isph::run_case(c, options);
-    print_summary(s, options.directory);
+    print_summary(s, c, options.directory);
     return 0;
   } catch (const isph::InputError& e) {
     std::fprintf(stderr, "isph: error: %s\n", e.what());

@@ -6,7 +6,7 @@
 namespace isph {
 
 // Fill `particles` with positions and phases (the body whose disk holds a particle owns it); fields other
-// than position, phase and id are zeroed. Rings: radii (k - ring_offset) dx, round(2 pi r / dx) particles
+// than position, phase and id are zeroed. Rings: radii (k - ring_offset) dr, round(2 pi r / dx) particles
 // each from angle 0; both layouts keep at least dx/2 from every wall.
 ParticleSet make_layout(const Case& c);
 
