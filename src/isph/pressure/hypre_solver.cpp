@@ -5,8 +5,10 @@
 #ifdef ISPH_HAVE_HYPRE
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
+#include <_hypre_parcsr_mv.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <memory>
 #include <numeric>
 #include <vector>
@@ -44,37 +46,46 @@ void ensure_mpi() {
   (void)ready;
 }
 
-// A hypre IJ matrix built from the compressed rows of A.
+// A hypre ParCSR matrix filled straight from the compressed rows of A (one process: all of it is the
+// "diagonal" block). hypre wants each row's diagonal entry first.
 class HypreMatrix {
  public:
   explicit HypreMatrix(const SparseMatrix& A) {
-    const int n = static_cast<int>(A.rows());
-    rows_.resize(n);
-    std::iota(rows_.begin(), rows_.end(), 0);
-    counts_.resize(n);
-    for (int i = 0; i < n; ++i) counts_[i] = A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i];
-    HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &ij_);
-    HYPRE_IJMatrixSetObjectType(ij_, HYPRE_PARCSR);
-    HYPRE_IJMatrixSetRowSizes(ij_, counts_.data());
-    HYPRE_IJMatrixInitialize(ij_);
-    HYPRE_IJMatrixSetValues(ij_, n, counts_.data(), rows_.data(), A.innerIndexPtr(), A.valuePtr());
-    HYPRE_IJMatrixAssemble(ij_);
-    HYPRE_IJMatrixGetObject(ij_, reinterpret_cast<void**>(&parcsr_));
+    const auto n = static_cast<HYPRE_Int>(A.rows());
+    const auto nnz = static_cast<HYPRE_Int>(A.nonZeros());
+    HYPRE_BigInt starts[2] = {0, n};
+    par_ = hypre_ParCSRMatrixCreate(MPI_COMM_WORLD, n, n, starts, starts, 0, nnz, 0);
+    hypre_ParCSRMatrixInitialize(par_);
+    hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(par_);
+    HYPRE_Int* row = hypre_CSRMatrixI(diag);
+    HYPRE_Int* col = hypre_CSRMatrixJ(diag);
+    double* value = hypre_CSRMatrixData(diag);
+    const std::int32_t* outer = A.outerIndexPtr();
+    std::copy_n(outer, n + 1, row);
+#pragma omp parallel for schedule(static)
+    for (HYPRE_Int i = 0; i < n; ++i) {
+      std::copy(A.innerIndexPtr() + outer[i], A.innerIndexPtr() + outer[i + 1], col + outer[i]);
+      std::copy(A.valuePtr() + outer[i], A.valuePtr() + outer[i + 1], value + outer[i]);
+      for (HYPRE_Int k = outer[i]; k < outer[i + 1]; ++k)
+        if (col[k] == i) {
+          std::swap(col[k], col[outer[i]]);
+          std::swap(value[k], value[outer[i]]);
+          break;
+        }
+    }
+    hypre_ParCSRMatrixSetNumNonzeros(par_);
   }
   ~HypreMatrix() {
     int finalised = 0;
     MPI_Finalized(&finalised);
-    if (!finalised) HYPRE_IJMatrixDestroy(ij_);
+    if (!finalised) hypre_ParCSRMatrixDestroy(par_);
   }
   HypreMatrix(const HypreMatrix&) = delete;
   HypreMatrix& operator=(const HypreMatrix&) = delete;
-  HYPRE_ParCSRMatrix parcsr() const { return parcsr_; }
+  HYPRE_ParCSRMatrix parcsr() const { return reinterpret_cast<HYPRE_ParCSRMatrix>(par_); }
 
  private:
-  HYPRE_IJMatrix ij_;
-  HYPRE_ParCSRMatrix parcsr_;
-  std::vector<HYPRE_BigInt> rows_;
-  std::vector<HYPRE_Int> counts_;
+  hypre_ParCSRMatrix* par_;
 };
 
 class HypreVector {
