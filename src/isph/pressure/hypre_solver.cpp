@@ -134,10 +134,13 @@ class HypreBiCGSTAB final : public LinearSolver {
     size_ = n;
     matrix_ = std::make_shared<HypreMatrix>(A);
     if (!hierarchy_matrix_ || steps_on_hierarchy_ >= max_reuse_) refresh(b, x);
+    guess_ = x;
     SolveReport report = run(b, x);
-    // A hierarchy that has aged (more iterations than right after its setup, or no convergence) is rebuilt
-    // on this step's matrix and the solve repeated.
+    // A hierarchy that has aged (more iterations than right after its setup, or no convergence: BiCGSTAB
+    // can break down with a stale preconditioner) is rebuilt on this step's matrix and the solve repeated
+    // from the same initial guess.
     if (steps_on_hierarchy_ > 0 && (!report.converged || report.iterations > fresh_iterations_ + 2)) {
+      x = guess_;
       refresh(b, x);
       report = run(b, x);
     }
@@ -203,6 +206,7 @@ class HypreBiCGSTAB final : public LinearSolver {
   int steps_on_hierarchy_ = 0, fresh_iterations_ = 0;
   HYPRE_Solver amg_ = nullptr, krylov_ = nullptr;
   std::shared_ptr<HypreMatrix> hierarchy_matrix_, matrix_;
+  Vector guess_;
 };
 
 }  // namespace
