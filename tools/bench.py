@@ -6,13 +6,13 @@
   run.json      the whole-run benchmark: C100 at d/dx = 18 from t = 0 to 40 (its summary.json)
   table.md      all of it as tables
 
-usage: bench.py [--quick] [--no-run]   (--quick: skip the whole run and the 1M-particle sizes;
+usage: bench.py [--quick] [--no-run] [--scaling-only]   (--quick: skip the whole run and the 1M-particle sizes;
                                         --no-run: skip the whole run)
 """
 import json
 import math
 import pathlib
-import resource
+import os
 import subprocess
 import sys
 
@@ -37,8 +37,12 @@ def short_run(resolution, steps):
     cmd = [str(ISPH), "run", str(ROOT / "cases/paper/C100.toml"), "--out", str(directory),
            "--set", f"numerics.resolution={resolution}", "--set", f"numerics.max_steps={steps}",
            "--set", "output.snapshot_interval=0", "--set", "output.plots=false"]
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss  # largest child so far: runs grow
+    child = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    _, status, usage = os.wait4(child.pid, 0)  # this run's own peak resident memory
+    child.returncode = os.waitstatus_to_exitcode(status)
+    if child.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} exited with {child.returncode}")
+    peak_kib = usage.ru_maxrss
     summary = json.loads((directory / "summary.json").read_text())
     phases = summary["phase_seconds"]
     step_seconds = sum(phases[k] for k in ("neighbours", "operators", "assembly", "solve")) / summary["steps"]
@@ -58,7 +62,7 @@ def main(argv):
     quick = "--quick" in argv
     OUT.mkdir(parents=True, exist_ok=True)
     lines = ["# isph benchmarks", ""]
-    phases = run_phases(quick)
+    phases = [] if "--scaling-only" in argv else run_phases(quick)
     lines += ["## Phases (ms per call, real time)", "", "| benchmark | d/dx | particles | ms | extra |", "|---|---|---|---|---|"]
     for b in phases:
         name, _, arg = b["name"].partition("/d_over_dx:")
