@@ -32,12 +32,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-void print_progress(const Simulation& sim, const StepRecord& r, double end_time, double wall) {
+void print_progress(const StepRecord& r, double end_time, double wall) {
   const double eta = r.t > 0.0 ? wall * (end_time - r.t) / r.t : 0.0;
   std::fprintf(stderr, "\r  t = %7.3f / %g  step %6lld  dt %.4f (%s)  ppe %3d it  y = %7.4f  ETA %5.0f s   ",
                r.t, end_time, static_cast<long long>(r.step), r.dt, r.dt_limit.c_str(), r.ppe_iterations,
                r.bodies.empty() ? 0.0 : r.bodies[0].centre.y, eta);
-  (void)sim;
 }
 
 void print_phase_times(const PhaseTimes& t, double wall) {
@@ -141,7 +140,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
       }
       if (options.progress &&
           Clock::now() - last_progress > std::chrono::duration<double>(c.output.progress_interval)) {
-        print_progress(sim, r, c.numerics.end_time,
+        print_progress(r, c.numerics.end_time,
                        std::chrono::duration<double>(Clock::now() - start).count());
         last_progress = Clock::now();
       }

@@ -110,7 +110,7 @@ void Simulation::update_phases() {
                particles_);
 }
 
-TimeStep Simulation::time_step() const {
+StepBounds Simulation::step_bounds() const {
   const auto& p = particles_;
   const std::size_t n = p.size();
   StepBounds b;
@@ -119,7 +119,7 @@ TimeStep Simulation::time_step() const {
   b.fluid_rho_over_mu_min = min_over(n, [&](std::size_t i) {
     return p.is_solid(i) ? std::numeric_limits<double>::infinity() : p.density[i] / p.viscosity[i];
   });
-  return choose_time_step(config_.numerics, config_.h(), config_.fluid.reynolds, b);
+  return b;
 }
 
 // Eq. (13) with the viscous term and the body force of notes §3, then the rigid projection.
@@ -130,7 +130,7 @@ void Simulation::predict(double dt) {
   const auto& u = particles_.velocity;
   const auto& mu = particles_.viscosity;
   const auto& rho = particles_.density;
-  const double re = config_.fluid.reynolds, eta2 = 0.01 * config_.h() * config_.h();
+  const double re = config_.fluid.reynolds, eta2 = laplacian_eta2();
   const std::size_t n = particles_.size();
 
   if (num.viscous_operator == ViscousOperator::nested)
@@ -149,7 +149,7 @@ void Simulation::predict(double dt) {
 void Simulation::assemble_pressure(double dt, double& divergence_max) {
   const Neighbourhood nb = neighbourhood();
   const std::size_t n = particles_.size();
-  const double eta2 = 0.01 * config_.h() * config_.h();
+  const double eta2 = laplacian_eta2();
   ScopedTimer timer(times_.assembly);
   for_each_particle(n, [&](std::size_t i) { rhs_[i] = -divergence(nb, correction_, u_star_, i) / dt; });
   divergence_max = dt * max_over(n, [&](std::size_t i) { return std::abs(rhs_[i]); });
@@ -228,10 +228,11 @@ StepRecord Simulation::advance() {
   if (step_ % num.reorder_interval == 0) reorder_by_cell();
   find_neighbours();
   update_phases();
-  TimeStep dt = time_step();
+  const StepBounds bounds = step_bounds();
+  TimeStep dt = choose_time_step(num, config_.h(), config_.fluid.reynolds, bounds);
   if (!(dt.dt >= num.dt_min)) fail(fmt::format("time step {:.3g} below dt_min (limit {})", dt.dt, dt.limit));
   if (t_ + dt.dt > num.end_time && num.end_time > t_) dt = {num.end_time - t_, "end_time"};
-  const double u_max = largest_speed(particles_.velocity);
+  const double u_max = bounds.u_max;
   {
     ScopedTimer timer(times_.operators);
     const Neighbourhood nb = neighbourhood();

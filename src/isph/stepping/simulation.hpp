@@ -46,7 +46,7 @@ class Simulation {
   void reorder_by_cell();
   void find_neighbours();
   void update_phases();
-  TimeStep time_step() const;
+  StepBounds step_bounds() const;  // u_max, |f|max, min rho/mu over the fluid: the inputs of the time step
   void predict(double dt);
   void assemble_pressure(double dt, double& divergence_max);
   SolveReport solve_pressure();
@@ -58,6 +58,7 @@ class Simulation {
   std::size_t neighbour_pairs() const { return neighbours_.pairs(); }
 
  private:
+  double laplacian_eta2() const { return 0.01 * config_.h() * config_.h(); }  // eta^2 of Eq. (20), notes §4
   void project_bodies(std::vector<Vec2>& u, bool keep_state);
   Neighbourhood neighbourhood() const { return {neighbours_, points_, particles_.number_density}; }
 
