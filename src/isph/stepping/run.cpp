@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <numeric>
+#include <vector>
 
 #include "isph/core/errors.hpp"
 #include "isph/core/timer.hpp"
@@ -81,12 +83,19 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
   auto last_progress = Clock::now();
 
   double last_snapshot = -1.0;
+  std::vector<double> kept_pressure;
   auto write_snapshot = [&] {
     if (sim.time() == last_snapshot) return;  // a failure right after a snapshot adds none
     last_snapshot = sim.time();
     ScopedTimer timer(output_time.output);
-    sim.normalise_pressure();
+    // Snapshots show the pressure with its mean removed; the run keeps its own (the solver's warm start),
+    // so that writing output never changes the solution.
+    auto& p = sim.particles().pressure;
+    kept_pressure.assign(p.begin(), p.end());
+    const double mean = std::accumulate(p.begin(), p.end(), 0.0) / static_cast<double>(p.size());
+    for (double& v : p) v -= mean;
     snapshots->write(sim.particles(), sim.time());
+    p.swap(kept_pressure);
   };
   auto finish = [&](const std::string& status) {
     summary.status = status;

@@ -285,12 +285,4 @@ double Simulation::driving_force(std::size_t b) const {
   return bodies_[b].members.empty() ? 0.0 : sum / static_cast<double>(bodies_[b].members.size());
 }
 
-void Simulation::normalise_pressure() {
-  auto& p = particles_.pressure;
-  double mean = 0.0;
-  for (double v : p) mean += v;
-  mean /= static_cast<double>(p.size());
-  for (double& v : p) v -= mean;
-}
-
 }  // namespace isph

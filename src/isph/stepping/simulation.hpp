@@ -39,8 +39,6 @@ class Simulation {
   const PhaseTimes& times() const { return times_; }
   // Mean of (1 - 1/rho) over the solid particles of body b, the effective driving force (notes §6).
   double driving_force(std::size_t b) const;
-  // Pressure with its mean removed, for output.
-  void normalise_pressure();
 
   // The phases of advance(), in order; public so that benchmarks can time each on a real state.
   void reorder_by_cell();
