@@ -41,15 +41,19 @@ struct PaperCase {
   const char* name;
   double viscosity_ratio;
   Blending blending;
-  bool viscous_limit;
+  ViscousStep viscous_step;
 };
 
 TEST(ShippedCases, PaperTable1CasesParseWithTheirViscosityRatioAndBlending) {
   const std::vector<PaperCase> table1 = {
-      {"C1", 1, Blending::harmonic, false},       {"C3", 3, Blending::harmonic, false},
-      {"C10", 10, Blending::harmonic, false},     {"C30", 30, Blending::harmonic, false},
-      {"C100", 100, Blending::harmonic, false},   {"C300", 300, Blending::harmonic, false},
-      {"C1000", 1000, Blending::harmonic, false}, {"C100A", 100, Blending::arithmetic, true},
+      {"C1", 1, Blending::harmonic, ViscousStep::explicit_euler},
+      {"C3", 3, Blending::harmonic, ViscousStep::explicit_euler},
+      {"C10", 10, Blending::harmonic, ViscousStep::explicit_euler},
+      {"C30", 30, Blending::harmonic, ViscousStep::explicit_euler},
+      {"C100", 100, Blending::harmonic, ViscousStep::explicit_euler},
+      {"C300", 300, Blending::harmonic, ViscousStep::explicit_euler},
+      {"C1000", 1000, Blending::harmonic, ViscousStep::explicit_euler},
+      {"C100A", 100, Blending::arithmetic, ViscousStep::backward_euler},  // notes §10
   };
   for (const PaperCase& expected : table1) {
     SCOPED_TRACE(expected.name);
@@ -66,7 +70,8 @@ TEST(ShippedCases, PaperTable1CasesParseWithTheirViscosityRatioAndBlending) {
     EXPECT_DOUBLE_EQ(c.bodies[0].viscosity_ratio, expected.viscosity_ratio);
     EXPECT_EQ(c.numerics.viscosity_blending, expected.blending);
     EXPECT_EQ(c.numerics.density_blending, expected.blending);
-    EXPECT_EQ(c.numerics.viscous_limit, expected.viscous_limit);
+    EXPECT_EQ(c.numerics.viscous_step, expected.viscous_step);
+    EXPECT_FALSE(c.numerics.viscous_limit);  // the CFL step for all: C100A is implicit
     EXPECT_DOUBLE_EQ(c.numerics.resolution, 18.0);
     EXPECT_DOUBLE_EQ(c.numerics.end_time, 40.0);
   }

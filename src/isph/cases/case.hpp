@@ -14,6 +14,7 @@ enum class KernelKind { quintic, cubic, wendland_c2 };
 enum class Layout { rings, lattice };
 enum class Blending { harmonic, arithmetic };         // Eq. (8) WHM, Eq. (7) WAM
 enum class ViscousOperator { nested, pairwise };      // notes §4
+enum class ViscousStep { explicit_euler, backward_euler };  // notes §10
 enum class RigidWeights { uniform, mass };            // notes §6
 enum class LinearSolverKind { bicgstab_amg, bicgstab_ilut, bicgstab_jacobi };  // notes §8
 
@@ -33,6 +34,10 @@ inline constexpr std::array<Named<Blending>, 2> blending_names{{
 inline constexpr std::array<Named<ViscousOperator>, 2> viscous_operator_names{{
     {"nested", ViscousOperator::nested, "corrected divergence of mu (grad u + grad u^T), the paper's form"},
     {"pairwise", ViscousOperator::pairwise, "pairwise Laplacian with a pair viscosity (Eq. 19 style)"},
+}};
+inline constexpr std::array<Named<ViscousStep>, 2> viscous_step_names{{
+    {"explicit", ViscousStep::explicit_euler, "forward Euler in the predictor, Eq. (13), the paper's"},
+    {"implicit", ViscousStep::backward_euler, "backward Euler, one matrix-free BiCGSTAB solve per step"},
 }};
 inline constexpr std::array<Named<RigidWeights>, 2> rigid_weight_names{{
     {"uniform", RigidWeights::uniform, "plain mean over solid particles, Eq. (9)-(10)"},
@@ -71,6 +76,9 @@ struct NumericsConfig {
   Blending viscosity_blending = Blending::harmonic;
   Blending density_blending = Blending::harmonic;
   ViscousOperator viscous_operator = ViscousOperator::nested;
+  ViscousStep viscous_step = ViscousStep::explicit_euler;
+  double viscous_tolerance = 1e-8;   // relative residual of the implicit viscous solve
+  int viscous_max_iterations = 500;
   RigidWeights rigid_weights = RigidWeights::uniform;
   double cfl = 0.25;            // dt <= cfl h / u_max
   double force_number = 0.25;   // dt <= force_number sqrt(h / |f|max)
@@ -80,7 +88,7 @@ struct NumericsConfig {
   double viscous_number = 0.125;
   double shifting = 0.06;       // beta of Xu et al. (2009)
   double end_time = 40.0;
-  double tensor_det_min = 0.05;  // det a below this: a = I
+  double tensor_det_min = 0.6;  // det a below this: a = I (notes §4 say 0.05; docs/decisions.md)
   double max_velocity = 10.0;    // u_max above this is a runaway
   LinearSolverKind ppe_solver = LinearSolverKind::bicgstab_amg;
   double ppe_tolerance = 1e-8;

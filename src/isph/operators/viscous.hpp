@@ -45,4 +45,19 @@ inline Vec2 pairwise_viscous_term(const Neighbourhood& nb, const Correction& c, 
                           [&](std::int32_t p) { return pair_viscosity(blending, mu[i], mu[p]); });
 }
 
+// The viscous term div tau of every real particle for the velocity field u, in the chosen form; G is the
+// workspace of the nested form's first pass (grad u).
+struct ViscousTerm {
+  ViscousOperator form;
+  Blending blending;  // picks the pair viscosity of the pairwise form
+  double eta2;        // of Eq. (20)
+
+  void apply(const Neighbourhood& nb, const Correction& c, const std::vector<Vec2>& u,
+             const std::vector<double>& mu, std::vector<Mat2>& G, std::vector<Vec2>& div_tau) const;
+  // An estimate of -d(div tau)_i/du_i, the same for both components: the pairwise form's own diagonal,
+  // with a wall image of i itself (u' = S u_i) folded in. The preconditioner of the implicit update.
+  double diagonal(const Neighbourhood& nb, const Correction& c, const std::vector<double>& mu,
+                  std::size_t i) const;
+};
+
 }  // namespace isph

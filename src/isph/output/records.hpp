@@ -20,6 +20,7 @@ struct StepRecord {
   double divergence_max = 0.0;  // max |div u*| before projection
   double psi_min = 0.0;         // min number density over real particles
   std::int64_t wall_reflections = 0;  // particles put back inside the box this step
+  int viscous_iterations = 0;         // of the implicit viscous solve; 0 when explicit
   std::vector<BodyState> bodies;
 };
 

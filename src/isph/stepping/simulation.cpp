@@ -41,7 +41,9 @@ Simulation::Simulation(Case config)
       solver_(make_linear_solver(config_.numerics.ppe_solver, config_.numerics.ppe_tolerance,
                                  config_.numerics.ppe_max_iterations, config_.numerics.ppe_amg_reuse)),
       kernel_(config_.numerics.kernel, config_.h()),
-      colour_kernel_(config_.numerics.colour_kernel, config_.h()) {
+      colour_kernel_(config_.numerics.colour_kernel, config_.h()),
+      viscous_{config_.numerics.viscous_operator, config_.numerics.viscosity_blending, laplacian_eta2()},
+      implicit_viscosity_(config_.numerics.viscous_tolerance, config_.numerics.viscous_max_iterations) {
   if (colour_kernel_.support() > kernel_.support() + 1e-12)
     throw InputError("numerics.colour_kernel: its support must not exceed that of numerics.kernel");
   const std::size_t n = particles_.size();
@@ -72,6 +74,7 @@ Simulation::Simulation(Case config)
   u_new_.resize(n);
   shift_.resize(n);
   grad_u_.resize(n);
+  div_tau_.resize(n);
   rhs_.setZero(static_cast<Eigen::Index>(n));
   p_.setZero(static_cast<Eigen::Index>(n));
   bodies_before_.resize(bodies_.size());
@@ -122,27 +125,41 @@ StepBounds Simulation::step_bounds() const {
   return b;
 }
 
-// Eq. (13) with the viscous term and the body force of notes §3, then the rigid projection.
-void Simulation::predict(double dt) {
+// Eq. (13) with the viscous term and the body force of notes §3, then the rigid projection. The viscous
+// term is taken at u^n (explicit, the paper's) or at u* (implicit, notes §10).
+ViscousSolveReport Simulation::predict(double dt) {
   ScopedTimer timer(times_.operators);
   const Neighbourhood nb = neighbourhood();
-  const auto& num = config_.numerics;
   const auto& u = particles_.velocity;
   const auto& mu = particles_.viscosity;
   const auto& rho = particles_.density;
-  const double re = config_.fluid.reynolds, eta2 = laplacian_eta2();
+  const double re = config_.fluid.reynolds;
   const std::size_t n = particles_.size();
+  auto body_force = [&](std::size_t i) { return Vec2{0.0, -(1.0 - 1.0 / rho[i])}; };
 
-  if (num.viscous_operator == ViscousOperator::nested)
-    for_each_particle(n, [&](std::size_t i) { grad_u_[i] = vector_gradient(nb, correction_, u, i); });
-  for_each_particle(n, [&](std::size_t i) {
-    const Vec2 div_tau = num.viscous_operator == ViscousOperator::nested
-                             ? nested_viscous_divergence(nb, correction_, grad_u_, mu, i)
-                             : pairwise_viscous_term(nb, correction_, u, mu, num.viscosity_blending, eta2, i);
-    const Vec2 body_force{0.0, -(1.0 - 1.0 / rho[i])};
-    u_star_[i] = u[i] + dt * ((1.0 / (rho[i] * re)) * div_tau + body_force);  // Eq. (13)
-  });
+  ViscousSolveReport report{true, 0, 0.0};
+  if (config_.numerics.viscous_step == ViscousStep::explicit_euler) {
+    viscous_.apply(nb, correction_, u, mu, grad_u_, div_tau_);
+    for_each_particle(n, [&](std::size_t i) {
+      u_star_[i] = u[i] + dt * ((1.0 / (rho[i] * re)) * div_tau_[i] + body_force(i));  // Eq. (13)
+    });
+  } else {
+    predictor_rhs_.resize(n);
+    viscous_scale_.resize(n);
+    viscous_diagonal_.resize(n);
+    for_each_particle(n, [&](std::size_t i) {
+      predictor_rhs_[i] = u[i] + dt * body_force(i);
+      viscous_scale_[i] = dt / (rho[i] * re);
+      viscous_diagonal_[i] = viscous_.diagonal(nb, correction_, mu, i);
+      u_star_[i] = u[i];  // starting guess
+    });
+    const ImplicitViscosity::Term V = [&](const std::vector<Vec2>& v, std::vector<Vec2>& div_tau) {
+      viscous_.apply(nb, correction_, v, mu, grad_u_, div_tau);
+    };
+    report = implicit_viscosity_.solve(V, viscous_scale_, viscous_diagonal_, predictor_rhs_, u_star_);
+  }
   project_bodies(u_star_, false);
+  return report;
 }
 
 // Eq. (15): lap(p)/rho = div u* / dt, assembled as A p = -div u* / dt.
@@ -242,10 +259,15 @@ StepRecord Simulation::advance() {
   }
   for (std::size_t b = 0; b < bodies_.size(); ++b) bodies_before_[b] = bodies_[b].state;
 
-  predict(dt.dt);
+  StepRecord record;
+  const ViscousSolveReport viscous = predict(dt.dt);
+  if (!viscous.converged)
+    fail(fmt::format(
+        "the implicit viscous solve did not converge ({} iterations, relative residual {:.3g}, tolerance {:.3g})",
+        viscous.iterations, viscous.residual, num.viscous_tolerance));
+  record.viscous_iterations = viscous.iterations;
   if (!std::isfinite(largest_speed(u_star_)))
     fail("the velocity is not finite (NaN) after the viscous predictor");
-  StepRecord record;
   assemble_pressure(dt.dt, record.divergence_max);
   const SolveReport solve = solve_pressure();
   if (!solve.converged)

@@ -13,10 +13,12 @@
 #include "isph/neighbours/cell_grid.hpp"
 #include "isph/neighbours/neighbour_list.hpp"
 #include "isph/operators/operators.hpp"
+#include "isph/operators/viscous.hpp"
 #include "isph/output/records.hpp"
 #include "isph/particles/particle_set.hpp"
 #include "isph/pressure/linear_solver.hpp"
 #include "isph/pressure/ppe.hpp"
+#include "isph/stepping/implicit_viscosity.hpp"
 #include "isph/stepping/time_step.hpp"
 
 namespace isph {
@@ -45,7 +47,7 @@ class Simulation {
   void find_neighbours();
   void update_phases();
   StepBounds step_bounds() const;  // u_max, |f|max, min rho/mu over the fluid: the inputs of the time step
-  void predict(double dt);
+  ViscousSolveReport predict(double dt);  // the report of the implicit viscous solve, if there is one
   void assemble_pressure(double dt, double& divergence_max);
   SolveReport solve_pressure();
   void correct(double dt);
@@ -66,6 +68,8 @@ class Simulation {
   std::unique_ptr<WallModel> walls_;
   std::unique_ptr<LinearSolver> solver_;
   Kernel kernel_, colour_kernel_;
+  ViscousTerm viscous_;
+  ImplicitViscosity implicit_viscosity_;
   double t_ = 0.0;
   std::int64_t step_ = 0;
   std::int32_t pinned_id_ = 0, pinned_ = 0;
@@ -77,8 +81,9 @@ class Simulation {
   NeighbourList neighbours_;
   Correction correction_;
   PressureSystem ppe_;
-  std::vector<Vec2> u_star_, u_new_, shift_;
+  std::vector<Vec2> u_star_, u_new_, shift_, div_tau_, predictor_rhs_;
   std::vector<Mat2> grad_u_;
+  std::vector<double> viscous_scale_, viscous_diagonal_;
   Vector rhs_, p_;
   std::vector<BodyState> bodies_before_;
   std::vector<std::int32_t> order_;

@@ -1,0 +1,33 @@
+#include "isph/operators/viscous.hpp"
+
+#include "isph/core/parallel.hpp"
+
+namespace isph {
+
+void ViscousTerm::apply(const Neighbourhood& nb, const Correction& c, const std::vector<Vec2>& u,
+                        const std::vector<double>& mu, std::vector<Mat2>& G,
+                        std::vector<Vec2>& div_tau) const {
+  const std::size_t n = nb.points.n_real;
+  if (form == ViscousOperator::nested) {
+    for_each_particle(n, [&](std::size_t i) { G[i] = vector_gradient(nb, c, u, i); });
+    for_each_particle(n, [&](std::size_t i) { div_tau[i] = nested_viscous_divergence(nb, c, G, mu, i); });
+  } else {
+    for_each_particle(n, [&](std::size_t i) {
+      div_tau[i] = pairwise_viscous_term(nb, c, u, mu, blending, eta2, i);
+    });
+  }
+}
+
+double ViscousTerm::diagonal(const Neighbourhood& nb, const Correction& c, const std::vector<double>& mu,
+                             std::size_t i) const {
+  double d = 0.0;
+  for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
+    const auto j = nb.list.index[k];
+    const auto p = nb.points.parent[j];
+    const double self_image = p == static_cast<std::int32_t>(i) ? nb.points.velocity_sign[j] : 0.0;
+    d -= laplacian_weight(nb, c, i, k, eta2) * pair_viscosity(blending, mu[i], mu[p]) * (1.0 - self_image);
+  }
+  return d;  // lap f_i = sum_j w_ij (f_i - f_j) with w_ij < 0, so -d lap_i / d f_i > 0
+}
+
+}  // namespace isph

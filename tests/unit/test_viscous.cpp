@@ -1,0 +1,287 @@
+// The viscous term of Eq. (2)-(3) (notes §4) and its backward-Euler update (notes §10).
+//
+// Theory, the nested form. G = grad u by Eq. (18), then the corrected divergence of tau = mu (G + G^T).
+// For constant mu the continuum value is mu (lap u + grad div u). On the lattice a particle whose support
+// and whose neighbours' supports are all interior sees a symmetric support with equal volumes, so Eq. (18)
+// is exact for quadratics (the quadratic remainder is even, grad W odd): G is exact and linear, tau is
+// linear, and its corrected divergence is exact. On any layout a linear u gives a constant G at every
+// interior particle, so with a linear mu the term is (grad mu) . (G + G^T), again to rounding.
+//
+// Theory, backward Euler. (I - s V) u* = b with s = dt / (rho Re). Against forward Euler, u*_implicit -
+// u*_explicit = s^2 V(V b) + O(s^3): halving dt quarters the difference. For the shear mode u = (sin k y, 0)
+// (divergence free, no-slip at y = 0 and y = H when k = pi / H) the continuum V is -mu k^2 u, so one step
+// damps it by 1 / (1 + s mu k^2) -- the exact value of the implicit update, at any dt -- away from the side
+// walls, where no-slip adds a layer of width sqrt(s mu). A particle-scale noise far beyond the explicit
+// limit (s mu / h^2 = 50 where the limit is about 0.125) is amplified by forward Euler and not by backward
+// Euler (it grows nowhere but in the nested form's wall band, by the bound below).
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "isph/operators/viscous.hpp"
+#include "isph/stepping/implicit_viscosity.hpp"
+#include "support.hpp"
+
+namespace isph {
+namespace {
+
+constexpr double kDetMin = 0.6;  // the default guard
+
+double smoothing_length(const test::Cloud& cloud) { return cloud.support() / 3.0; }  // the quintic's 3h
+double eta2(const test::Cloud& cloud) { return 0.01 * std::pow(smoothing_length(cloud), 2); }  // Eq. (20)
+
+double max_norm(const std::vector<Vec2>& u, const std::vector<std::size_t>& at) {
+  double m = 0.0;
+  for (std::size_t i : at) m = std::max(m, norm(u[i]));
+  return m;
+}
+
+// V(u) of the given form at every particle of the cloud.
+std::vector<Vec2> viscous_term(const test::Cloud& cloud, ViscousOperator form, const std::vector<Vec2>& u,
+                               const std::vector<double>& mu) {
+  const ViscousTerm term{form, Blending::harmonic, eta2(cloud)};
+  std::vector<Mat2> G(cloud.size());
+  std::vector<Vec2> out(cloud.size());
+  term.apply(cloud.nb(), cloud.correction, u, mu, G, out);
+  return out;
+}
+
+TEST(NestedViscousTerm, ExactForQuadraticVelocitiesOnTheLatticeInterior) {
+  const double res = 12.0, box = 4.0;
+  const test::Cloud cloud(test::layout_positions(test::box_case(box, box, res, Layout::lattice)), box, box,
+                          1.0 / res, KernelKind::quintic, kDetMin);
+  // u = (x^2 + 3xy, 2y^2 - x y): lap u = (2, 4), grad div u = grad(2x + 3y + 4y - x) = (1, 7).
+  const auto u = test::sample(cloud.points, [](Vec2 p) {
+    return Vec2{p.x * p.x + 3.0 * p.x * p.y, 2.0 * p.y * p.y - p.x * p.y};
+  });
+  const double mu = 2.5;
+  const Vec2 exact = mu * (Vec2{2.0, 4.0} + Vec2{1.0, 7.0});
+  const auto V = viscous_term(cloud, ViscousOperator::nested, u, std::vector<double>(cloud.size(), mu));
+  const auto deep = cloud.select([&](std::size_t i) { return cloud.wall_distance(i) >= 2.0 * cloud.support(); });
+  ASSERT_GT(deep.size(), 100u);
+  double worst = 0.0;
+  for (std::size_t i : deep) worst = std::max(worst, norm(V[i] - exact) / norm(exact));
+  std::cout << "nested term, quadratic u, lattice interior: max relative error " << worst << "\n";
+  EXPECT_LT(worst, 1e-9);
+}
+
+TEST(NestedViscousTerm, LinearVelocityWithLinearViscosityOnRings) {
+  const double res = 12.0, box = 4.0;
+  const test::Cloud cloud(
+      test::layout_positions(test::box_case(box, box, res, Layout::rings, test::disk({1.7, 2.2}, 1.0))), box,
+      box, 1.0 / res, KernelKind::quintic, kDetMin);
+  const Mat2 G{0.3, -1.2, 0.7, 0.5};  // u = u0 + G x
+  const auto u = test::sample(cloud.points, [&](Vec2 p) { return Vec2{0.1, -0.2} + G * p; });
+  const Vec2 grad_mu{0.4, -0.25};
+  const auto mu = test::sample(cloud.points, [&](Vec2 p) { return 3.0 + dot(grad_mu, p); });
+  const Mat2 strain = G + G.transpose();
+  const Vec2 exact = strain * grad_mu;  // (div tau)^m = d_k mu (G + G^T)^{mk}
+  const auto V = viscous_term(cloud, ViscousOperator::nested, u, mu);
+  const auto deep = cloud.select([&](std::size_t i) { return cloud.wall_distance(i) >= 2.0 * cloud.support(); });
+  double worst = 0.0;
+  for (std::size_t i : deep) worst = std::max(worst, norm(V[i] - exact) / norm(exact));
+  std::cout << "nested term, linear u and mu, rings interior: max relative error " << worst << "\n";
+  EXPECT_LT(worst, 1e-9);
+}
+
+// The spectrum of V on a small cloud, V assembled column by column (mu = 1). The pairwise form is
+// dissipative: every eigenvalue has Re < 0. The nested form is not: it has growing modes (Re lambda > 0),
+// and they live in the band next to the mirrored walls -- the wall instability of small explicit steps
+// (docs/validation.md) and the bound on the implicit step of C100A.
+struct Spectrum {
+  double max_real = 0.0;             // times h^2 / mu
+  double min_wall_share = 1.0;  // of the modes growing faster than 0.05 mu / h^2: energy within a support of a wall
+  int growing = 0;  // Re lambda h^2 / mu > 1e-3
+};
+
+Spectrum spectrum(ViscousOperator form) {
+  const double box = 2.0, res = 8.0, h = 1.0 / res;
+  const test::Cloud cloud(
+      test::layout_positions(test::box_case(box, box, res, Layout::rings, test::disk({1.0, 1.0}, 1.0))), box,
+      box, h, KernelKind::quintic, kDetMin);
+  const std::size_t n = cloud.size();
+  const std::vector<double> mu(n, 1.0);
+  Eigen::MatrixXd A(2 * n, 2 * n);
+  std::vector<Vec2> u(n);
+  for (std::size_t c = 0; c < 2 * n; ++c) {
+    std::fill(u.begin(), u.end(), Vec2{});
+    (c % 2 == 0 ? u[c / 2].x : u[c / 2].y) = 1.0;
+    const auto V = viscous_term(cloud, form, u, mu);
+    for (std::size_t r = 0; r < n; ++r) {
+      A(2 * r, c) = V[r].x;
+      A(2 * r + 1, c) = V[r].y;
+    }
+  }
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(A, true);
+  const Eigen::VectorXcd lambda = solver.eigenvalues();
+  const Eigen::MatrixXcd vectors = solver.eigenvectors();
+  Spectrum s;
+  s.max_real = -1e300;
+  for (Eigen::Index k = 0; k < lambda.size(); ++k) {
+    s.max_real = std::max(s.max_real, lambda[k].real() * h * h);
+    if (lambda[k].real() * h * h < 1e-3) continue;  // above rounding: a growing mode
+    ++s.growing;
+    if (lambda[k].real() * h * h < 0.05) continue;  // the share is checked on the modes that matter
+    double total = 0.0, wall = 0.0;
+    for (std::size_t r = 0; r < n; ++r) {
+      const double e = std::norm(vectors(2 * r, k)) + std::norm(vectors(2 * r + 1, k));
+      total += e;
+      if (cloud.wall_distance(r) < cloud.support()) wall += e;
+    }
+    s.min_wall_share = std::min(s.min_wall_share, wall / total);
+  }
+  return s;
+}
+
+TEST(ViscousSpectrum, PairwiseFormIsDissipative) {
+  const Spectrum s = spectrum(ViscousOperator::pairwise);
+  std::cout << "pairwise: max Re lambda h^2 / mu = " << s.max_real << "\n";
+  EXPECT_LT(s.max_real, 0.0);
+}
+
+TEST(ViscousSpectrum, NestedFormGrowsOnlyInTheWallBand) {
+  const Spectrum s = spectrum(ViscousOperator::nested);
+  std::cout << "nested: max Re lambda h^2 / mu = " << s.max_real << ", " << s.growing
+            << " growing modes, the least wall-bound with " << s.min_wall_share << " of its energy in the band\n";
+  EXPECT_GT(s.growing, 0);          // the defect this documents; a fix of the wall treatment should flip it
+  EXPECT_LT(s.max_real, 0.5);       // measured 0.29 here (0.34 on a 3 x 3 box)
+  EXPECT_GT(s.min_wall_share, 0.9);
+}
+
+// A box of width x height at d/dx = 8 with uniform mu = 1, rho = 1, Re = 1: s = dt.
+struct ImplicitCase {
+  ImplicitCase(double width, double height, Layout layout)
+      : cloud(test::layout_positions(
+                  test::box_case(width, height, 8.0, layout, test::disk({0.5 * width, 0.5 * height}, 1.0))),
+              width, height, 1.0 / 8.0, KernelKind::quintic, kDetMin),
+        mu(cloud.size(), 1.0) {}
+
+  // Backward Euler from b with s = dt at every particle; u* returned, the report kept.
+  std::vector<Vec2> implicit_step(ViscousOperator form, const std::vector<Vec2>& b, double dt) {
+    const ViscousTerm term{form, Blending::harmonic, eta2(cloud)};
+    std::vector<Mat2> G(cloud.size());
+    std::vector<double> scale(cloud.size(), dt), diagonal(cloud.size());
+    for (std::size_t i = 0; i < cloud.size(); ++i) diagonal[i] = term.diagonal(cloud.nb(), cloud.correction, mu, i);
+    const ImplicitViscosity::Term V = [&](const std::vector<Vec2>& v, std::vector<Vec2>& out) {
+      term.apply(cloud.nb(), cloud.correction, v, mu, G, out);
+    };
+    std::vector<Vec2> u = b;
+    ImplicitViscosity solver(1e-10, 1000);
+    report = solver.solve(V, scale, diagonal, b, u);
+    return u;
+  }
+  std::vector<Vec2> explicit_step(ViscousOperator form, const std::vector<Vec2>& b, double dt) {
+    const auto V = viscous_term(cloud, form, b, mu);
+    std::vector<Vec2> u(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i) u[i] = b[i] + dt * V[i];
+    return u;
+  }
+  std::vector<std::size_t> all() const { return cloud.select([](std::size_t) { return true; }); }
+
+  test::Cloud cloud;
+  std::vector<double> mu;
+  ViscousSolveReport report;
+};
+
+class BackwardEuler : public ::testing::TestWithParam<ViscousOperator> {};
+
+TEST_P(BackwardEuler, SolvesItsEquationAndDiffersFromForwardEulerAtSecondOrder) {
+  ImplicitCase c(3.0, 3.0, Layout::rings);
+  const double pi = std::numbers::pi;
+  const auto b = test::sample(c.cloud.points, [&](Vec2 p) {
+    return Vec2{std::sin(pi * p.x / 3.0) * std::sin(pi * p.y / 3.0),
+                0.5 * std::sin(2.0 * pi * p.x / 3.0) * std::sin(pi * p.y / 3.0)};
+  });
+  double difference[2];
+  for (int k = 0; k < 2; ++k) {
+    const double dt = k == 0 ? 2e-4 : 1e-4;  // s / h^2 = 0.0128 and 0.0064
+    const auto u = c.implicit_step(GetParam(), b, dt);
+    ASSERT_TRUE(c.report.converged) << c.report.iterations << " iterations, residual " << c.report.residual;
+    // The equation itself, with V applied anew: b - (u - s V u).
+    const auto Vu = viscous_term(c.cloud, GetParam(), u, c.mu);
+    double r2 = 0.0, b2 = 0.0;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      r2 += norm2(b[i] - (u[i] - dt * Vu[i]));
+      b2 += norm2(b[i]);
+    }
+    EXPECT_LT(std::sqrt(r2 / b2), 1e-9);
+    const auto e = c.explicit_step(GetParam(), b, dt);
+    double d2 = 0.0;
+    for (std::size_t i = 0; i < b.size(); ++i) d2 += norm2(u[i] - e[i]);
+    difference[k] = std::sqrt(d2);
+  }
+  const double ratio = difference[0] / difference[1];
+  std::cout << "|implicit - explicit| at dt and dt/2: " << difference[0] << ", " << difference[1] << " (ratio "
+            << ratio << ")\n";
+  EXPECT_GT(difference[1], 0.0);
+  EXPECT_NEAR(ratio, 4.0, 0.4);
+}
+
+TEST_P(BackwardEuler, DampsAShearModeByTheExactFactor) {
+  const double width = 12.0, height = 3.0, pi = std::numbers::pi, k = pi / height;
+  ImplicitCase c(width, height, Layout::lattice);
+  const auto b = test::sample(c.cloud.points, [&](Vec2 p) { return Vec2{std::sin(k * p.y), 0.0}; });
+  const double dt = 1.0 / (k * k);  // s mu k^2 = 1: the mode halves; s / h^2 = 58
+  const auto u = c.implicit_step(GetParam(), b, dt);
+  ASSERT_TRUE(c.report.converged);
+  // Away from the side walls (the no-slip layer is sqrt(s mu) = 0.95 wide) and from the y-walls' band.
+  const auto middle = c.cloud.select([&](std::size_t i) {
+    const Vec2 p = c.cloud.points.position[i];
+    return std::abs(p.x - 0.5 * width) < 1.0 && p.y > 0.5 && p.y < height - 0.5;
+  });
+  ASSERT_GT(middle.size(), 100u);
+  double worst = 0.0, lateral = 0.0;
+  for (std::size_t i : middle) {
+    worst = std::max(worst, std::abs(u[i].x / b[i].x - 0.5));
+    lateral = std::max(lateral, std::abs(u[i].y));
+  }
+  std::cout << "shear mode after one step at s mu k^2 = 1: max |u/b - 1/2| " << worst << ", max |u_y| "
+            << lateral << ", " << c.report.iterations << " iterations\n";
+  EXPECT_LT(worst, 0.01);
+  EXPECT_LT(lateral, 0.01);
+}
+
+// The stiff region is a disk of mu = 100 (the solid of C100A) in fluid of mu = 1. Backward Euler is not
+// unconditionally solvable with the nested form: next to the mirrored walls it has growing modes (measured on
+// this layout: eigenvalues up to +0.34 mu / h^2, over 98% of their energy within a support of the walls; the
+// pairwise form has none), so I - s V turns singular where s mu > h^2 / 0.34 at a wall. The step here is
+// the realistic one: s mu / h^2 = 0.5 at the walls, 50 in the disk.
+TEST_P(BackwardEuler, DampsParticleNoiseThatForwardEulerAmplifies) {
+  ImplicitCase c(3.0, 3.0, Layout::rings);
+  for (std::size_t i = 0; i < c.cloud.size(); ++i)
+    if (norm(c.cloud.points.position[i] - Vec2{1.5, 1.5}) < 0.5) c.mu[i] = 100.0;
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> noise(-1.0, 1.0);
+  std::vector<Vec2> b(c.cloud.size());
+  for (auto& v : b) v = {noise(gen), noise(gen)};
+  const double h = smoothing_length(c.cloud), dt = 0.5 * h * h;
+  const auto u = c.implicit_step(GetParam(), b, dt);
+  ASSERT_TRUE(c.report.converged) << c.report.iterations << " iterations, residual " << c.report.residual;
+  const auto e = c.explicit_step(GetParam(), b, dt);
+  // Gains in max norm, away from the walls and in the wall band (where the nested form's growing modes give
+  // 1 / (1 - s mu lambda) = 1 / (1 - 0.5 * 0.34) = 1.2 at most).
+  const auto inner = c.cloud.interior();
+  const auto band = c.cloud.select([&](std::size_t i) { return c.cloud.wall_distance(i) < c.cloud.support(); });
+  const double start = max_norm(b, c.all());
+  const double implicit_gain = max_norm(u, inner) / start, explicit_gain = max_norm(e, inner) / start;
+  const double band_gain = max_norm(u, band) / start;
+  std::cout << "noise at s mu / h^2 = 50 in the disk: explicit gain " << explicit_gain << ", implicit gain "
+            << implicit_gain << " (wall band " << band_gain << "; " << c.report.iterations << " iterations)\n";
+  EXPECT_GT(explicit_gain, 10.0);
+  EXPECT_LT(implicit_gain, 1.0);  // nested: 0.92, its two passes barely see particle-scale noise; pairwise 0.5
+  EXPECT_LT(band_gain, 1.25);
+}
+
+INSTANTIATE_TEST_SUITE_P(Forms, BackwardEuler, ::testing::Values(ViscousOperator::nested, ViscousOperator::pairwise),
+                         [](const auto& info) {
+                           return info.param == ViscousOperator::nested ? std::string("nested")
+                                                                        : std::string("pairwise");
+                         });
+
+}  // namespace
+}  // namespace isph
