@@ -3,7 +3,7 @@
 
 usage:
   study.py paper [--cases C1,C100,...] [--force] [--jobs N]   -> results/paper/
-  study.py convergence [--resolutions 9,12,18,24] [--force]   -> results/convergence/
+  study.py convergence [--case C100] [--resolutions 9,12,18,24] [--force]   -> results/convergence/<case>/
   study.py sensitivity [--force]                              -> results/sensitivity/
 
 Runs are resumable: a run whose summary.json says "completed" is not run again unless --force. Runs go side
@@ -155,18 +155,42 @@ def centre_at(h, t):
     return np.interp(t, h["t"], h["x0"]), np.interp(t, h["t"], h["y0"])
 
 
+def convex_hull(points):
+    """Monotone chain; points (n, 2) -> the hull's vertices in order, closed."""
+    pts = sorted(map(tuple, points))
+    cross = lambda o, a, b: (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    def half(seq):
+        chain = []
+        for p in seq:
+            while len(chain) >= 2 and cross(chain[-2], chain[-1], p) <= 0:
+                chain.pop()
+            chain.append(p)
+        return chain
+    lower, upper = half(pts), half(reversed(pts))
+    hull = lower[:-1] + upper[:-1]
+    return np.array(hull + hull[:1])
+
+
 def figure3(out, runs):
+    """Each case's disk outline when C100 passes y = 6: the hull of its solid particles, taken from the
+    case's own snapshot at its y = 6 crossing and moved rigidly to its centre at C100's crossing time."""
     if not completed(runs.get("C100", "")):
         return
     t_star = summary(runs["C100"])["t_at_y6"]
     fig, ax = plt.subplots(figsize=(4, 4))
-    phi = np.linspace(0, 2 * np.pi, 200)
+    heights = []
     for case, run_dir in runs.items():
-        if not completed(run_dir):
+        if not completed(run_dir) or summary(run_dir).get("t_at_y6") is None:
             continue
-        x, y = centre_at(history(run_dir), t_star)
-        ax.plot(x + 0.5 * np.cos(phi), y + 0.5 * np.sin(phi), lw=1, label=case)
-    ax.set(aspect="equal", xlim=(3.2, 4.8), ylim=(5.0, 7.2), xlabel="x", ylabel="y",
+        h = history(run_dir)
+        fields, t_snap = snapshot_near(run_dir, summary(run_dir)["t_at_y6"])
+        solid = fields["position"][fields["phase"] == 0, :2]  # phase: body index, -1 for fluid
+        (x0, y0), (x1, y1) = centre_at(h, t_snap), centre_at(h, t_star)
+        hull = convex_hull(solid) + np.array([x1 - x0, y1 - y0])
+        heights.append(y1)
+        ax.plot(hull[:, 0], hull[:, 1], lw=1, label=case)
+    lo, hi = min(heights) - 0.6, max(heights) + 0.6
+    ax.set(aspect="equal", xlim=(4.0 - 0.5 * (hi - lo), 4.0 + 0.5 * (hi - lo)), ylim=(lo, hi), xlabel="x", ylabel="y",
            title=f"disks when C100 is at y = 6 (t = {t_star:.2f})")
     ax.legend(fontsize=6, loc="upper right")
     fig.tight_layout()
@@ -228,9 +252,9 @@ def richardson(res, values):
     return p, extrapolated, 1.25 * abs(extrapolated - f1)  # error bar: GCI with safety factor 1.25
 
 
-def convergence(resolutions, force):
-    out = ROOT / "results" / "convergence"
-    jobs = [("C100", out / f"r{r}", [f"numerics.resolution={r}"]) for r in resolutions]
+def convergence(case, resolutions, force):
+    out = ROOT / "results" / "convergence" / case
+    jobs = [(case, out / f"r{r}", [f"numerics.resolution={r}"]) for r in resolutions]
     wall = run_all(jobs, force, 1)
     done = [(r, summary(d)) for r, (_, d, _) in zip(resolutions, jobs) if completed(d)]
     lines = ["| d/dx | particles | steps | t at y = 6 | u_y at y = 6 | wall s |", "|---|---|---|---|---|---|"]
@@ -248,12 +272,13 @@ def convergence(resolutions, force):
     rs = [r for r, _ in done]
     a.plot(rs, [s["t_at_y6"] for _, s in done], "o-")
     b.plot(rs, [s["uy_at_y6"] for _, s in done], "o-")
-    pt, puy = paper_table()["C100"]
+    pt, puy = paper_table()[case]
     a.axhline(pt, ls="--", c="k", lw=0.8, label="paper")
     b.axhline(puy, ls="--", c="k", lw=0.8, label="paper")
     a.set(xlabel="d/dx", ylabel="t at y = 6")
     b.set(xlabel="d/dx", ylabel="$u_y$ at y = 6")
     a.legend()
+    fig.suptitle(case)
     fig.tight_layout()
     fig.savefig(out / "convergence.png", dpi=100)
     plt.close(fig)
@@ -295,6 +320,7 @@ if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("what", choices=["paper", "convergence", "sensitivity"])
     parser.add_argument("--cases", default=",".join(CASES))
+    parser.add_argument("--case", default="C100", choices=CASES, help="convergence: the case to refine")
     parser.add_argument("--resolutions", default="9,12,18,24")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--force", action="store_true")
@@ -302,7 +328,7 @@ if __name__ == "__main__":
     if args.what == "paper":
         paper(args.cases.split(","), args.force)
     elif args.what == "convergence":
-        convergence([int(r) for r in args.resolutions.split(",")], args.force)
+        convergence(args.case, [int(r) for r in args.resolutions.split(",")], args.force)
     else:
         sensitivity(args.force)
     sys.exit(0)

@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <memory>
-#include <numeric>
 #include <vector>
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -88,28 +87,28 @@ class HypreMatrix {
   hypre_ParCSRMatrix* par_;
 };
 
+// A hypre ParVector of n values on this process, created once and filled in place.
 class HypreVector {
  public:
-  HypreVector(int n, const double* values) {
-    HYPRE_IJVectorCreate(MPI_COMM_WORLD, 0, n - 1, &ij_);
-    HYPRE_IJVectorSetObjectType(ij_, HYPRE_PARCSR);
-    HYPRE_IJVectorInitialize(ij_);
-    rows_.resize(n);
-    std::iota(rows_.begin(), rows_.end(), 0);
-    HYPRE_IJVectorSetValues(ij_, n, rows_.data(), values);
-    HYPRE_IJVectorAssemble(ij_);
-    HYPRE_IJVectorGetObject(ij_, reinterpret_cast<void**>(&par_));
+  explicit HypreVector(int n) {
+    HYPRE_BigInt starts[2] = {0, n};
+    par_ = hypre_ParVectorCreate(MPI_COMM_WORLD, n, starts);
+    hypre_ParVectorInitialize(par_);
   }
-  ~HypreVector() { HYPRE_IJVectorDestroy(ij_); }
+  ~HypreVector() {
+    int finalised = 0;
+    MPI_Finalized(&finalised);
+    if (!finalised) hypre_ParVectorDestroy(par_);
+  }
   HypreVector(const HypreVector&) = delete;
   HypreVector& operator=(const HypreVector&) = delete;
-  HYPRE_ParVector par() const { return par_; }
-  void get(double* values) { HYPRE_IJVectorGetValues(ij_, static_cast<HYPRE_Int>(rows_.size()), rows_.data(), values); }
+  HYPRE_ParVector par() const { return reinterpret_cast<HYPRE_ParVector>(par_); }
+  double* data() { return hypre_VectorData(hypre_ParVectorLocalVector(par_)); }
+  void set(const Vector& v) { std::copy_n(v.data(), v.size(), data()); }
+  void get(Vector& v) { std::copy_n(data(), v.size(), v.data()); }
 
  private:
-  HYPRE_IJVector ij_;
-  HYPRE_ParVector par_;
-  std::vector<HYPRE_BigInt> rows_;
+  hypre_ParVector* par_;
 };
 
 // The Krylov solver calls this instead of BoomerAMG's setup: the hierarchy is set up by refresh() and
@@ -130,7 +129,11 @@ class HypreBiCGSTAB final : public LinearSolver {
       x.setZero();
       return {true, 0, 0.0};
     }
-    if (n != size_) release();
+    if (n != size_) {
+      release();
+      b_ = std::make_unique<HypreVector>(n);
+      x_ = std::make_unique<HypreVector>(n);
+    }
     size_ = n;
     matrix_ = std::make_shared<HypreMatrix>(A);
     if (!hierarchy_matrix_ || steps_on_hierarchy_ >= max_reuse_) refresh(b, x);
@@ -166,8 +169,9 @@ class HypreBiCGSTAB final : public LinearSolver {
     HYPRE_BoomerAMGSetMaxIter(amg_, 1);
     HYPRE_BoomerAMGSetTol(amg_, 0.0);
     HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
-    HypreVector hb(size_, b.data()), hx(size_, x.data());
-    HYPRE_BoomerAMGSetup(amg_, hierarchy_matrix_->parcsr(), hb.par(), hx.par());
+    b_->set(b);
+    x_->set(x);
+    HYPRE_BoomerAMGSetup(amg_, hierarchy_matrix_->parcsr(), b_->par(), x_->par());
     HYPRE_ParCSRBiCGSTABCreate(MPI_COMM_WORLD, &krylov_);
     HYPRE_ParCSRBiCGSTABSetTol(krylov_, tolerance_);
     HYPRE_ParCSRBiCGSTABSetMaxIter(krylov_, max_iterations_);
@@ -176,14 +180,15 @@ class HypreBiCGSTAB final : public LinearSolver {
   }
 
   SolveReport run(const Vector& b, Vector& x) {
-    HypreVector hb(size_, b.data()), hx(size_, x.data());
-    HYPRE_ParCSRBiCGSTABSetup(krylov_, matrix_->parcsr(), hb.par(), hx.par());
-    const HYPRE_Int status = HYPRE_ParCSRBiCGSTABSolve(krylov_, matrix_->parcsr(), hb.par(), hx.par());
+    b_->set(b);
+    x_->set(x);
+    HYPRE_ParCSRBiCGSTABSetup(krylov_, matrix_->parcsr(), b_->par(), x_->par());
+    const HYPRE_Int status = HYPRE_ParCSRBiCGSTABSolve(krylov_, matrix_->parcsr(), b_->par(), x_->par());
     HYPRE_Int iterations = 0;
     double residual = 0.0;
     HYPRE_ParCSRBiCGSTABGetNumIterations(krylov_, &iterations);
     HYPRE_ParCSRBiCGSTABGetFinalRelativeResidualNorm(krylov_, &residual);
-    hx.get(x.data());
+    x_->get(x);
     HYPRE_ClearAllErrors();
     return {status == 0 && residual <= tolerance_ && x.allFinite(), static_cast<int>(iterations), residual};
   }
@@ -206,6 +211,7 @@ class HypreBiCGSTAB final : public LinearSolver {
   int steps_on_hierarchy_ = 0, fresh_iterations_ = 0;
   HYPRE_Solver amg_ = nullptr, krylov_ = nullptr;
   std::shared_ptr<HypreMatrix> hierarchy_matrix_, matrix_;
+  std::unique_ptr<HypreVector> b_, x_;  // right-hand side and solution, reused while the size stays
   Vector guess_;
 };
 
