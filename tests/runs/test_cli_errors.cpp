@@ -303,13 +303,23 @@ TEST(NumericalFailure, PressureSolveThatDoesNotConverge) {
 }
 
 TEST(NumericalFailure, TimeStepBelowDtMin) {
-  // C100A limits dt by the viscous criterion (about 0.0096 at d/dx = 6), far below dt_min = 0.05.
+  // C100A under the explicit viscous limit (about 0.0096 at d/dx = 6), far below dt_min = 0.05.
   TempDir scratch("dtmin");
   const fs::path out = scratch / "out";
-  const RunResult r = run_isph(
-      quiet_run_args(source_dir() / "cases/paper/C100A.toml", out, {"numerics.resolution=6", "numerics.dt_min=0.05"}),
-      scratch.path());
+  const RunResult r = run_isph(quiet_run_args(source_dir() / "cases/paper/C100A.toml", out,
+                                              {"numerics.resolution=6", "numerics.viscous_step=explicit",
+                                               "numerics.viscous_limit=true", "numerics.dt_min=0.05"}),
+                               scratch.path());
   expect_numerical_failure(r, out, "dt_min");
+}
+
+TEST(NumericalFailure, ImplicitViscousSolveNotConverged) {
+  TempDir scratch("viscous");
+  const fs::path out = scratch / "out";
+  const RunResult r = run_isph(quiet_run_args(source_dir() / "cases/paper/C100A.toml", out,
+                                              {"numerics.resolution=6", "numerics.viscous_max_iterations=1"}),
+                               scratch.path());
+  expect_numerical_failure(r, out, "implicit viscous solve did not converge");
 }
 
 // A NaN is hard to provoke through a valid case: the ways tried (huge cfl, dt_max and force_number, huge

@@ -62,5 +62,38 @@ TEST(SettlingDisk, C100AtResolution8MatchesTheReference) {
   EXPECT_TRUE(crossed) << "history.csv never shows y0 passing 6";
 }
 
+// C100A (WAM) with the implicit viscous step at the CFL step (notes §10): stable, its viscous solve converges
+// every step, and the disk lags C100 -- WAM's high-viscosity shell makes it effectively larger (the paper's
+// Table 2: 35.92 against 33.16 at y = 6). At d/dx = 8 and t = 6 the two velocities differ by 24 %
+// (measured: -0.1945 against -0.2570); the test asks for more than 5 %.
+TEST(SettlingDisk, ArithmeticBlendingWithImplicitViscosityLagsHarmonic) {
+  TempDir scratch("wam");
+  auto velocity_at_end = [&](const std::string& name) {
+    const fs::path out = scratch / name;
+    const RunResult r = run_isph(quiet_run_args(source_dir() / ("cases/paper/" + name + ".toml"), out,
+                                                {"numerics.resolution=8", "numerics.end_time=6"}),
+                                 scratch.path());
+    EXPECT_EQ(r.exit_code, 0) << r;
+    const Csv history = read_csv(out / "history.csv");
+    EXPECT_TRUE(history_rows_finite(history));
+    const int v_col = history.column("v0"), it_col = history.column("viscous_iterations"),
+              limit_col = history.column("dt_limit");
+    if (history.rows.empty() || v_col < 0 || it_col < 0 || limit_col < 0) {
+      ADD_FAILURE() << name << ": no history";
+      return 0.0;
+    }
+    for (const auto& row : history.rows) {
+      EXPECT_NE(row[limit_col], "viscous") << name;
+      if (name == "C100A") EXPECT_GT(std::stoi(row[it_col]), 0) << "the implicit step did not run";
+    }
+    return std::stod(history.rows.back()[v_col]);
+  };
+  const double wam = velocity_at_end("C100A"), whm = velocity_at_end("C100");
+  std::printf("u_y at t = 6, d/dx = 8: C100A %.4f, C100 %.4f\n", wam, whm);
+  EXPECT_LT(whm, 0.0);
+  EXPECT_LT(wam, 0.0);
+  EXPECT_LT(wam / whm, 0.95);
+}
+
 }  // namespace
 }  // namespace isph::runs

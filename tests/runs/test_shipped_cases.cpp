@@ -85,7 +85,7 @@ TEST_P(ShippedCase, RunsThreeCoarseSteps) {
   EXPECT_TRUE(std::equal(history_base_header().begin(), history_base_header().end(), history.header.begin()))
       << read_file(out / "history.csv");
   // Six columns per body: x, y, u, v, omega, theta.
-  EXPECT_EQ((history.header.size() - 10) % 6, 0u);
+  EXPECT_EQ((history.header.size() - (history_base_header().size() - 6)) % 6, 0u);
   ASSERT_EQ(history.rows.size(), static_cast<std::size_t>(steps)) << read_file(out / "history.csv");
   EXPECT_TRUE(history_rows_finite(history)) << read_file(out / "history.csv");
   for (int k = 0; k < steps; ++k) EXPECT_EQ(history.rows[k][0], std::to_string(k + 1));
