@@ -6,7 +6,8 @@ usage:
   study.py convergence [--case C100] [--resolutions 9,12,18,24] [--force]   -> results/convergence/<case>/
   study.py sensitivity [--force]                              -> results/sensitivity/
 
-Runs are resumable: a run whose summary.json says "completed" is not run again unless --force. Runs go side
+Runs are resumable: a run whose summary.json says "completed" or "failed" (a finished run) is not run again
+unless --force; an interrupted one ("running", or no summary) is. Runs go side
 by side, one thread each (the hypre solve is serial, so two runs keep both cores busy).
 """
 import argparse
@@ -35,20 +36,26 @@ SENSITIVITY = {  # name: (meaning, overrides) for C100 at d/dx = 18
     "density_arithmetic": ("density_blending = arithmetic", ["numerics.density_blending=arithmetic"]),
     "ring_offset_0": ("rings at k dx (paper's 10 circles)", ["numerics.ring_offset=0.0"]),
     "h_over_dx_1.3": ("h/dx = 1.3", ["numerics.h_over_dx=1.3"]),
+    "h_over_dx_1.3_same_dt": ("h/dx = 1.3 at the steps of h/dx = 1 (cfl 0.25 / 1.3)",
+                              ["numerics.h_over_dx=1.3", "numerics.cfl=0.1923"]),
     "shifting_0.03": ("shifting 0.03", ["numerics.shifting=0.03"]),
 }
 
 
 # ---- running
 
-def completed(run_dir):
+def status(run_dir):
     path = pathlib.Path(run_dir) / "summary.json"
-    return path.exists() and json.loads(path.read_text()).get("status") == "completed"
+    return json.loads(path.read_text()).get("status") if path.exists() else None
+
+
+def completed(run_dir):
+    return status(run_dir) == "completed"
 
 
 def run_one(case, run_dir, overrides, force, threads):
-    if completed(run_dir) and not force:
-        return run_dir, "kept"
+    if status(run_dir) in ("completed", "failed") and not force:  # a finished run, its outcome is kept
+        return run_dir, f"kept ({status(run_dir)})"
     cmd = [str(ISPH), "run", str(ROOT / "cases" / "paper" / f"{case}.toml"), "--out", str(run_dir),
            "--threads", str(threads), "--set", "output.snapshot_interval=0", "--set", "output.snapshot_at_y=6",
            "--set", "output.plots=false"]
@@ -293,7 +300,8 @@ def sensitivity(force):
     for name, (meaning, _) in SENSITIVITY.items():
         d = out / name
         if not completed(d):
-            lines.append(f"| {meaning} | not completed | | | |")
+            failure = summary(d).get("failure", "") if status(d) == "failed" else "not run"
+            lines.append(f"| {meaning} | {failure} | | | |")
             continue
         s = summary(d)
         dt = "" if ref is None else f"{s['t_at_y6'] - ref['t_at_y6']:+.4f}"
