@@ -99,11 +99,11 @@ struct Spectrum {
   int growing = 0;  // Re lambda h^2 / mu > 1e-3
 };
 
-Spectrum spectrum(ViscousOperator form) {
+Spectrum spectrum(ViscousOperator form, double det_min = kDetMin) {
   const double box = 2.0, res = 8.0, h = 1.0 / res;
   const test::Cloud cloud(
       test::layout_positions(test::box_case(box, box, res, Layout::rings, test::disk({1.0, 1.0}, 1.0))), box,
-      box, h, KernelKind::quintic, kDetMin);
+      box, h, KernelKind::quintic, det_min);
   const std::size_t n = cloud.size();
   const std::vector<double> mu(n, 1.0);
   Eigen::MatrixXd A(2 * n, 2 * n);
@@ -151,6 +151,10 @@ TEST(ViscousSpectrum, NestedFormGrowsOnlyInTheWallBand) {
   EXPECT_GT(s.growing, 0);          // the defect this documents; a fix of the wall treatment should flip it
   EXPECT_LT(s.max_real, 0.5);       // measured 0.29 here (0.34 on a 3 x 3 box)
   EXPECT_GT(s.min_wall_share, 0.9);
+  // The default guard (0.6) against the notes' 0.05: the reason for the default (docs/decisions.md).
+  const Spectrum loose = spectrum(ViscousOperator::nested, 0.05);
+  std::cout << "nested with det_min = 0.05: max Re lambda h^2 / mu = " << loose.max_real << "\n";
+  EXPECT_LT(s.max_real, 0.6 * loose.max_real);  // measured 0.29 against 0.69
 }
 
 // A box of width x height at d/dx = 8 with uniform mu = 1, rho = 1, Re = 1: s = dt.

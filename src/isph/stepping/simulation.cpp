@@ -156,6 +156,7 @@ ViscousSolveReport Simulation::predict(double dt) {
     const ImplicitViscosity::Term V = [&](const std::vector<Vec2>& v, std::vector<Vec2>& div_tau) {
       viscous_.apply(nb, correction_, v, mu, grad_u_, div_tau);
     };
+    // Eq. (13) with div tau at u*: (I - dt/(rho Re) V) u* = u^n + dt f.
     report = implicit_viscosity_.solve(V, viscous_scale_, viscous_diagonal_, predictor_rhs_, u_star_);
   }
   project_bodies(u_star_, false);
