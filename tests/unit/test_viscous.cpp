@@ -99,7 +99,8 @@ struct Spectrum {
   int growing = 0;  // Re lambda h^2 / mu > 1e-3
 };
 
-Spectrum spectrum(ViscousOperator form, double det_min = kDetMin) {
+// with_modes: also the eigenvectors, for the wall share (the costly part, slow in a sanitizer build).
+Spectrum spectrum(ViscousOperator form, double det_min, bool with_modes) {
   const double box = 2.0, res = 8.0, h = 1.0 / res;
   const test::Cloud cloud(
       test::layout_positions(test::box_case(box, box, res, Layout::rings, test::disk({1.0, 1.0}, 1.0))), box,
@@ -117,16 +118,16 @@ Spectrum spectrum(ViscousOperator form, double det_min = kDetMin) {
       A(2 * r + 1, c) = V[r].y;
     }
   }
-  const Eigen::EigenSolver<Eigen::MatrixXd> solver(A, true);
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(A, with_modes);
   const Eigen::VectorXcd lambda = solver.eigenvalues();
-  const Eigen::MatrixXcd vectors = solver.eigenvectors();
+  const Eigen::MatrixXcd vectors = with_modes ? solver.eigenvectors() : Eigen::MatrixXcd();
   Spectrum s;
   s.max_real = -1e300;
   for (Eigen::Index k = 0; k < lambda.size(); ++k) {
     s.max_real = std::max(s.max_real, lambda[k].real() * h * h);
     if (lambda[k].real() * h * h < 1e-3) continue;  // above rounding: a growing mode
     ++s.growing;
-    if (lambda[k].real() * h * h < 0.05) continue;  // the share is checked on the modes that matter
+    if (!with_modes || lambda[k].real() * h * h < 0.05) continue;  // the share: on the modes that matter
     double total = 0.0, wall = 0.0;
     for (std::size_t r = 0; r < n; ++r) {
       const double e = std::norm(vectors(2 * r, k)) + std::norm(vectors(2 * r + 1, k));
@@ -139,20 +140,20 @@ Spectrum spectrum(ViscousOperator form, double det_min = kDetMin) {
 }
 
 TEST(ViscousSpectrum, PairwiseFormIsDissipative) {
-  const Spectrum s = spectrum(ViscousOperator::pairwise);
+  const Spectrum s = spectrum(ViscousOperator::pairwise, kDetMin, false);
   std::cout << "pairwise: max Re lambda h^2 / mu = " << s.max_real << "\n";
   EXPECT_LT(s.max_real, 0.0);
 }
 
 TEST(ViscousSpectrum, NestedFormGrowsOnlyInTheWallBand) {
-  const Spectrum s = spectrum(ViscousOperator::nested);
+  const Spectrum s = spectrum(ViscousOperator::nested, kDetMin, true);
   std::cout << "nested: max Re lambda h^2 / mu = " << s.max_real << ", " << s.growing
             << " growing modes, the least wall-bound with " << s.min_wall_share << " of its energy in the band\n";
   EXPECT_GT(s.growing, 0);          // the defect this documents; a fix of the wall treatment should flip it
   EXPECT_LT(s.max_real, 0.5);       // measured 0.29 here (0.34 on a 3 x 3 box)
   EXPECT_GT(s.min_wall_share, 0.9);
   // The default guard (0.6) against the notes' 0.05: the reason for the default (docs/decisions.md).
-  const Spectrum loose = spectrum(ViscousOperator::nested, 0.05);
+  const Spectrum loose = spectrum(ViscousOperator::nested, 0.05, false);
   std::cout << "nested with det_min = 0.05: max Re lambda h^2 / mu = " << loose.max_real << "\n";
   EXPECT_LT(s.max_real, 0.6 * loose.max_real);  // measured 0.29 against 0.69
 }
