@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 
 #include "isph/cases/case_file.hpp"
 #include "isph/core/errors.hpp"
@@ -29,7 +30,7 @@ void print_summary(const isph::RunSummary& s, const isph::Case& c, const std::fi
   fmt::print("  max |x - x0| before y = 1: {:.4f}; mean driving force (1 - 1/rho) over the solid: {:.4f}\n",
              s.max_lateral_drift, s.driving_force_mean);
   double body_area = 0.0;
-  for (const auto& b : c.bodies) body_area += 0.25 * 3.14159265358979 * b.diameter * b.diameter;
+  for (const auto& b : c.bodies) body_area += 0.25 * std::numbers::pi * b.diameter * b.diameter;
   const double solid_area = static_cast<double>(s.solid_particles) / static_cast<double>(s.particles) *
                             c.domain.width * c.domain.height;  // each particle stands for box area / N
   fmt::print("  solid area (solid share of the box) {:.4f} against the bodies' {:.4f} ({:+.1f} %)\n", solid_area,

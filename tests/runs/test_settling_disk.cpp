@@ -84,7 +84,9 @@ TEST(SettlingDisk, ArithmeticBlendingWithImplicitViscosityLagsHarmonic) {
     }
     for (const auto& row : history.rows) {
       EXPECT_NE(row[limit_col], "viscous") << name;
-      if (name == "C100A") EXPECT_GT(std::stoi(row[it_col]), 0) << "the implicit step did not run";
+      if (name == "C100A") {
+        EXPECT_GT(std::stoi(row[it_col]), 0) << "the implicit step did not run";
+      }
     }
     return std::stod(history.rows.back()[v_col]);
   };

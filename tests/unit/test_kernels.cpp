@@ -158,7 +158,7 @@ TYPED_TEST(KernelTest, PairGradientIsAntisymmetric) {
       auto w_at = [&](Vec2 d) { return k.W(norm(rij + d)); };
       const Vec2 fd{(w_at({delta, 0.0}) - w_at({-delta, 0.0})) / (2.0 * delta),
                     (w_at({0.0, delta}) - w_at({0.0, -delta})) / (2.0 * delta)};
-      const double tol = 1e-6 * k.sigma() / h;
+      const double tol = 1e-6 * k.norm / h;
       EXPECT_NEAR(list.gradW[e].x, fd.x, tol);
       EXPECT_NEAR(list.gradW[e].y, fd.y, tol);
       ++pairs;

@@ -14,7 +14,6 @@ struct QuinticSpline {
   explicit QuinticSpline(double h_) : h(h_), inv_h(1.0 / h_), norm(7.0 / (478.0 * std::numbers::pi * h_ * h_)) {}
   double h, inv_h, norm;  // norm: the 2D normalisation sigma / h^2
   double support() const { return 3.0 * h; }
-  double sigma() const { return norm; }
   double W(double r) const {
     const double q = r * inv_h;
     const double a = std::max(3.0 - q, 0.0), b = std::max(2.0 - q, 0.0), c = std::max(1.0 - q, 0.0);
@@ -36,7 +35,6 @@ struct CubicSpline {
   explicit CubicSpline(double h_) : h(h_), inv_h(1.0 / h_), norm(10.0 / (7.0 * std::numbers::pi * h_ * h_)) {}
   double h, inv_h, norm;
   double support() const { return 2.0 * h; }
-  double sigma() const { return norm; }
   double W(double r) const {
     const double q = r * inv_h;
     if (q < 1.0) return norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
@@ -56,7 +54,6 @@ struct WendlandC2 {
   explicit WendlandC2(double h_) : h(h_), inv_h(1.0 / h_), norm(7.0 / (4.0 * std::numbers::pi * h_ * h_)) {}
   double h, inv_h, norm;
   double support() const { return 2.0 * h; }
-  double sigma() const { return norm; }
   double W(double r) const {
     const double q = r * inv_h;
     if (q >= 2.0) return 0.0;

@@ -20,6 +20,14 @@ namespace isph {
 
 namespace {
 
+// After MPI_Finalize no hypre object may be destroyed: one that outlives MPI (a static at exit) is left to
+// the ending process.
+bool mpi_finalised() {
+  int finalised = 0;
+  MPI_Finalized(&finalised);
+  return finalised != 0;
+}
+
 // MPI and hypre are process-wide libraries: initialised once, on first use, finalised at exit.
 void ensure_mpi() {
   static const bool ready = [] {
@@ -34,9 +42,7 @@ void ensure_mpi() {
 #if defined(__SANITIZE_ADDRESS__)
         __lsan::ScopedDisabler not_ours;
 #endif
-        int finalised = 0;
-        MPI_Finalized(&finalised);
-        if (!finalised) MPI_Finalize();
+        if (!mpi_finalised()) MPI_Finalize();
       });
     }
     HYPRE_Init();
@@ -75,9 +81,7 @@ class HypreMatrix {
     hypre_ParCSRMatrixSetNumNonzeros(par_);
   }
   ~HypreMatrix() {
-    int finalised = 0;
-    MPI_Finalized(&finalised);
-    if (!finalised) hypre_ParCSRMatrixDestroy(par_);
+    if (!mpi_finalised()) hypre_ParCSRMatrixDestroy(par_);
   }
   HypreMatrix(const HypreMatrix&) = delete;
   HypreMatrix& operator=(const HypreMatrix&) = delete;
@@ -96,9 +100,7 @@ class HypreVector {
     hypre_ParVectorInitialize(par_);
   }
   ~HypreVector() {
-    int finalised = 0;
-    MPI_Finalized(&finalised);
-    if (!finalised) hypre_ParVectorDestroy(par_);
+    if (!mpi_finalised()) hypre_ParVectorDestroy(par_);
   }
   HypreVector(const HypreVector&) = delete;
   HypreVector& operator=(const HypreVector&) = delete;
@@ -194,9 +196,7 @@ class HypreBiCGSTAB final : public LinearSolver {
   }
 
   void release() {
-    int finalised = 0;
-    MPI_Finalized(&finalised);
-    if (finalised) return;  // a solver outliving MPI (a static at exit): the process is ending anyway
+    if (mpi_finalised()) return;
     if (krylov_) HYPRE_ParCSRBiCGSTABDestroy(krylov_);
     if (amg_) HYPRE_BoomerAMGDestroy(amg_);
     krylov_ = nullptr;

@@ -75,6 +75,11 @@ Simulation::Simulation(Case config)
   shift_.resize(n);
   grad_u_.resize(n);
   div_tau_.resize(n);
+  if (config_.numerics.viscous_step == ViscousStep::backward_euler) {
+    predictor_rhs_.resize(n);
+    viscous_scale_.resize(n);
+    viscous_diagonal_.resize(n);
+  }
   rhs_.setZero(static_cast<Eigen::Index>(n));
   p_.setZero(static_cast<Eigen::Index>(n));
   bodies_before_.resize(bodies_.size());
@@ -144,9 +149,6 @@ ViscousSolveReport Simulation::predict(double dt) {
       u_star_[i] = u[i] + dt * ((1.0 / (rho[i] * re)) * div_tau_[i] + body_force(i));  // Eq. (13)
     });
   } else {
-    predictor_rhs_.resize(n);
-    viscous_scale_.resize(n);
-    viscous_diagonal_.resize(n);
     for_each_particle(n, [&](std::size_t i) {
       predictor_rhs_[i] = u[i] + dt * body_force(i);
       viscous_scale_[i] = dt / (rho[i] * re);
