@@ -150,7 +150,7 @@ TEST(ViscousSpectrum, NestedFormGrowsOnlyInTheWallBand) {
   std::cout << "nested: max Re lambda h^2 / mu = " << s.max_real << ", " << s.growing
             << " growing modes, the least wall-bound with " << s.min_wall_share << " of its energy in the band\n";
   EXPECT_GT(s.growing, 0);          // the defect this documents; a fix of the wall treatment should flip it
-  EXPECT_LT(s.max_real, 0.5);       // measured 0.29 here (0.34 on a 3 x 3 box)
+  EXPECT_LT(s.max_real, 0.5);       // measured 0.29
   EXPECT_GT(s.min_wall_share, 0.9);
   // The default guard (0.6) against the notes' 0.05: the reason for the default (docs/decisions.md).
   const Spectrum loose = spectrum(ViscousOperator::nested, 0.05, false);
@@ -252,10 +252,10 @@ TEST_P(BackwardEuler, DampsAShearModeByTheExactFactor) {
 }
 
 // The stiff region is a disk of mu = 100 (the solid of C100A) in fluid of mu = 1. Backward Euler is not
-// unconditionally solvable with the nested form: next to the mirrored walls it has growing modes (measured on
-// this layout: eigenvalues up to +0.34 mu / h^2, over 98% of their energy within a support of the walls; the
-// pairwise form has none), so I - s V turns singular where s mu > h^2 / 0.34 at a wall. The step here is
-// the realistic one: s mu / h^2 = 0.5 at the walls, 50 in the disk.
+// unconditionally solvable with the nested form: next to the mirrored walls it has growing modes (about
+// +0.3 mu / h^2, ViscousSpectrum above; the pairwise form has none), so I - s V turns singular where s mu
+// reaches about 3 h^2 at a wall. The step here is the realistic one: s mu / h^2 = 0.5 at the walls, 50 in
+// the disk.
 TEST_P(BackwardEuler, DampsParticleNoiseThatForwardEulerAmplifies) {
   ImplicitCase c(3.0, 3.0, Layout::rings);
   for (std::size_t i = 0; i < c.cloud.size(); ++i)
@@ -269,7 +269,7 @@ TEST_P(BackwardEuler, DampsParticleNoiseThatForwardEulerAmplifies) {
   ASSERT_TRUE(c.report.converged) << c.report.iterations << " iterations, residual " << c.report.residual;
   const auto e = c.explicit_step(GetParam(), b, dt);
   // Gains in max norm, away from the walls and in the wall band (where the nested form's growing modes give
-  // 1 / (1 - s mu lambda) = 1 / (1 - 0.5 * 0.34) = 1.2 at most).
+  // up to 1 / (1 - s mu lambda), about 1 / (1 - 0.5 * 0.3) = 1.2; measured 1.20).
   const auto inner = c.cloud.interior();
   const auto band = c.cloud.select([&](std::size_t i) { return c.cloud.wall_distance(i) < c.cloud.support(); });
   const double start = max_norm(b, c.all());
