@@ -54,6 +54,13 @@ if(benchmark_FOUND)
   target_link_libraries(isph_bench PRIVATE isph_core benchmark::benchmark)
   set_target_properties(isph_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
+# hypre's own solve on one or two MPI ranks (tools/bench.py runs it under mpirun).
+if(TARGET MPI::MPI_CXX AND HYPRE_LIBRARY AND HYPRE_INCLUDE_DIR)
+  add_executable(isph_two_rank_solve bench/bench_two_rank_solve.cpp)
+  target_include_directories(isph_two_rank_solve SYSTEM PRIVATE ${HYPRE_INCLUDE_DIR})
+  target_link_libraries(isph_two_rank_solve PRIVATE isph_core ${HYPRE_LIBRARY} MPI::MPI_CXX)
+  set_target_properties(isph_two_rank_solve PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
 
 if(ISPH_BUILD_TESTS)
   enable_testing()

@@ -25,7 +25,7 @@ demo: build
 
 bench: deps
 	@cmake --preset release >/dev/null
-	@cmake --build build --target isph isph_bench -j $(JOBS)
+	@cmake --build build --target isph isph_bench isph_two_rank_solve -j $(JOBS)
 	@/usr/bin/python3 tools/bench.py
 
 study: build

@@ -89,7 +89,7 @@ void BM_PressureSolve(benchmark::State& state, isph::LinearSolverKind kind) {
   count(state, sim);
   state.counters["iterations"] = report.iterations;
   state.counters["residual"] = report.residual;
-  state.counters["nonzeros_per_row"] = static_cast<double>(A.nonZeros()) / A.rows();
+  state.counters["nonzeros_per_row"] = static_cast<double>(A.non_zeros()) / A.rows();
   if (!report.converged) state.SkipWithError("the solve did not converge");
 }
 

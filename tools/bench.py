@@ -3,6 +3,7 @@
 
   phases.json   Google Benchmark output of build/isph_bench (each phase at d/dx = 9, 18, 36, 72)
   scaling.csv   time per step and peak memory per particle of short runs at those resolutions
+  ranks.csv     hypre's own solve of the PPE on one and on two MPI ranks (build/isph_two_rank_solve)
   run.json      the whole-run benchmark: C100 at d/dx = 18 from t = 0 to 40 (its summary.json)
   table.md      all of it as tables
 
@@ -13,6 +14,7 @@ import json
 import math
 import pathlib
 import os
+import shutil
 import subprocess
 import sys
 
@@ -50,6 +52,22 @@ def short_run(resolution, steps):
             "seconds_per_step": step_seconds, "peak_bytes_per_particle": 1024.0 * peak_kib / summary["particles"]}
 
 
+def two_rank_solve(resolutions):
+    """hypre's set-up and solve on 1 and 2 MPI ranks (one thread each); None where MPI is not there."""
+    binary = ROOT / "build" / "isph_two_rank_solve"
+    if not binary.exists() or not shutil.which("mpirun"):
+        return None
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    rows = []
+    for ranks in (1, 2):
+        out = subprocess.run(["mpirun", "-np", str(ranks), str(binary)] + [str(r) for r in resolutions],
+                             env=env, check=True, capture_output=True, text=True).stdout
+        rows += [line for line in out.splitlines()[1:] if line.strip()]
+    (OUT / "ranks.csv").write_text("ranks,d_over_dx,amg_setup_ms,bicgstab_ms,iterations,residual,rows_to_rank1_ms\n"
+                                   + "\n".join(rows) + "\n")
+    return [line.split(",") for line in rows]
+
+
 def fit_exponent(rows):
     xs = [math.log(r["particles"]) for r in rows]
     ys = [math.log(r["seconds_per_step"]) for r in rows]
@@ -68,6 +86,13 @@ def main(argv):
         name, _, arg = b["name"].partition("/d_over_dx:")
         extra = ", ".join(f"{k}={b[k]:.3g}" for k in ("iterations", "residual", "pairs_per_particle") if k in b)
         lines.append(f"| {name} | {arg.split('/')[0]} | {b.get('particles', 0):.0f} | {b['real_time']:.2f} | {extra} |")
+
+    ranks = None if "--scaling-only" in argv else two_rank_solve(RESOLUTIONS[:3])
+    if ranks:
+        lines += ["", "## hypre's own solve on MPI ranks (one thread each; cold: AMG set-up, then BiCGSTAB from zero)", "",
+                  "| ranks | d/dx | AMG set-up ms | BiCGSTAB ms | iterations | residual | rows to rank 1 ms |",
+                  "|---|---|---|---|---|---|---|"]
+        lines += ["| " + " | ".join(r) + " |" for r in ranks]
 
     rows = [short_run(r, 20) for r in (RESOLUTIONS[:3] if quick else RESOLUTIONS)]
     with open(OUT / "scaling.csv", "w") as f:

@@ -45,10 +45,9 @@ struct Cloud {
       : box(width, height), kernel(kind, h), colour(KernelKind::cubic, h), points(real_points(positions)) {
     box.add_images(points, kernel.support());
     reset_grid(grid, width, height, kernel.support());
-    list.build(points, kernel, colour, grid);
+    list.build(points, kernel, grid);
     psi.assign(points.n_real, 0.0);
-    for (std::size_t i = 0; i < points.n_real; ++i)
-      for (auto k = list.begin(i); k < list.end(i); ++k) psi[i] += list.W[k];
+    for (std::size_t i = 0; i < points.n_real; ++i) psi[i] = number_density(nb(), i);
     compute_correction(nb(), det_min, correction);
   }
   Cloud(const Cloud&) = delete;

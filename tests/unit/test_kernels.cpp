@@ -129,7 +129,7 @@ TYPED_TEST(KernelTest, PairGradientIsAntisymmetric) {
   CellGrid grid;
   test::reset_grid(grid, width, height, kernel.support());
   NeighbourList list;
-  list.build(points, kernel, kernel, grid);
+  list.build(points, kernel, grid);
 
   auto entry = [&](std::size_t i, std::int32_t j) -> std::int64_t {
     for (auto e = list.begin(i); e < list.end(i); ++e)

@@ -11,6 +11,7 @@
 // -eta^2 <1/r^2> (0.65% for quadratics on this lattice, see test_operators): the error tends to that floor.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <numbers>
@@ -52,21 +53,24 @@ std::vector<Vec2> lattice(double resolution) {
 
 // Row sums of every row but the pinned one vanish (to rounding, relative to the diagonal), the pinned row is
 // the identity row, and the matrix is an M-matrix pattern: positive diagonal, non-positive off-diagonals.
-void expect_neumann_rows(const SparseMatrix& A, std::int32_t pinned) {
-  for (Eigen::Index i = 0; i < A.rows(); ++i) {
-    double sum = 0.0, diagonal = 0.0, off_max = -1e300;
-    int entries = 0;
-    for (SparseMatrix::InnerIterator it(A, i); it; ++it) {
-      sum += it.value();
-      ++entries;
-      if (it.col() == i)
-        diagonal = it.value();
-      else
-        off_max = std::max(off_max, it.value());
+// Every row holds its diagonal first and each column once (the layout hypre works on in place).
+void expect_neumann_rows(const CsrMatrix& A, std::int32_t pinned) {
+  for (std::int32_t i = 0; i < A.rows(); ++i) {
+    double sum = 0.0, off_max = -1e300;
+    const std::int32_t first = A.row_start[i], last = A.row_start[i + 1];
+    ASSERT_LT(first, last) << "row " << i << " is empty";
+    ASSERT_EQ(A.column[first], i) << "row " << i << " does not start with its diagonal";
+    std::vector<std::int32_t> columns(A.column.begin() + first, A.column.begin() + last);
+    std::sort(columns.begin(), columns.end());
+    EXPECT_EQ(std::adjacent_find(columns.begin(), columns.end()), columns.end()) << "row " << i;
+    const double diagonal = A.value[first];
+    for (std::int32_t k = first; k < last; ++k) {
+      sum += A.value[k];
+      if (k > first) off_max = std::max(off_max, A.value[k]);
     }
     if (i == pinned) {
-      EXPECT_EQ(entries, 1);
-      EXPECT_EQ(A.coeff(i, i), 1.0);
+      EXPECT_EQ(last - first, 1);
+      EXPECT_EQ(diagonal, 1.0);
       continue;
     }
     ASSERT_GT(diagonal, 0.0) << "row " << i;
@@ -82,7 +86,7 @@ TEST(PressureSystem, RowsSumToZeroExceptThePinnedOneOnALattice) {
   const std::vector<double> rho(cloud.size(), 1.0);
   const std::int32_t pinned = top_centre(cloud);
   ppe.assemble(cloud.nb(), cloud.correction, rho, 0.01 / (16.0 * 16.0), pinned);
-  ASSERT_EQ(ppe.matrix().rows(), static_cast<Eigen::Index>(cloud.size()));
+  ASSERT_EQ(ppe.matrix().rows(), static_cast<std::int32_t>(cloud.size()));
   expect_neumann_rows(ppe.matrix(), pinned);
 }
 
@@ -98,9 +102,11 @@ TEST(PressureSystem, RowsSumToZeroOnRingsWithVaryingDensity) {
   ppe.assemble(cloud.nb(), cloud.correction, rho, 0.01 / (resolution * resolution), 17);
   expect_neumann_rows(ppe.matrix(), 17);
   // Reassembling the same system (as every step does, storage reused) gives the same matrix.
-  const SparseMatrix first = ppe.matrix();
+  const CsrMatrix first = ppe.matrix();
   ppe.assemble(cloud.nb(), cloud.correction, rho, 0.01 / (resolution * resolution), 17);
-  EXPECT_EQ((ppe.matrix() - first).norm(), 0.0);
+  EXPECT_EQ(ppe.matrix().row_start, first.row_start);
+  EXPECT_EQ(ppe.matrix().column, first.column);
+  EXPECT_EQ(ppe.matrix().value, first.value);
 }
 
 struct Manufactured {
@@ -178,6 +184,47 @@ TEST_P(ManufacturedPressure, SolverEtaKeepsTheErrorWithinAFewPercent) {
   EXPECT_LT(fine.error, coarse.error);
   EXPECT_GT(floor, 0.004) << "eta/h is fixed: its ~1% bias of the Laplacian cannot refine away";
   EXPECT_LT(floor, 0.015);
+}
+
+// |b - A x| / |b| computed here from the compressed rows, independently of the solver.
+double relative_residual(const CsrMatrix& A, const Vector& b, const Vector& x) {
+  double r2 = 0.0;
+  for (std::int32_t i = 0; i < A.rows(); ++i) {
+    double r = b[i];
+    for (std::int32_t k = A.row_start[i]; k < A.row_start[i + 1]; ++k) r -= A.value[k] * x[A.column[k]];
+    r2 += r * r;
+  }
+  return std::sqrt(r2) / b.norm();
+}
+
+// A run hands one solver a new matrix of the same size every step, in storage that is overwritten (and
+// reallocated when it grows). Here the second matrix comes from the lattice with every particle moved by up
+// to a quarter spacing: other pairs, another number of non-zeros; the AMG solver keeps its hierarchy.
+TEST_P(ManufacturedPressure, OneSolverFollowsTheMatrixFromStepToStep) {
+  const double resolution = 16.0, h = 1.0 / resolution;
+  std::vector<Vec2> moved = lattice(resolution);
+  const auto offsets = test::random_points(moved.size(), {-0.25 * h, -0.25 * h}, {0.25 * h, 0.25 * h}, 5);
+  for (std::size_t i = 0; i < moved.size(); ++i) moved[i] += offsets[i];
+  const test::Cloud first(lattice(resolution), kWidth, kHeight, h), second(moved, kWidth, kHeight, h);
+  ASSERT_EQ(first.size(), second.size());
+
+  PressureSystem ppe;
+  auto solver = make_linear_solver(GetParam().kind, 1e-8, 5000);
+  std::vector<std::int32_t> non_zeros;
+  for (const test::Cloud* cloud : {&first, &second}) {
+    const std::vector<double> rho(cloud->size(), 1.0);
+    const std::int32_t pinned = top_centre(*cloud);
+    ppe.assemble(cloud->nb(), cloud->correction, rho, 0.01 * h * h, pinned);
+    non_zeros.push_back(ppe.matrix().non_zeros());
+    const auto p = test::sample(cloud->points, exact_p);
+    Vector b(static_cast<Eigen::Index>(cloud->size())), x = Vector::Zero(b.size());
+    for (std::size_t i = 0; i < cloud->size(); ++i) b[static_cast<Eigen::Index>(i)] = kLambda * p[i];
+    b[pinned] = 0.0;
+    const SolveReport report = solver->solve(ppe.matrix(), b, x);
+    ASSERT_TRUE(report.converged) << "residual " << report.residual;
+    EXPECT_LT(relative_residual(ppe.matrix(), b, x), 2e-8);
+  }
+  EXPECT_NE(non_zeros[0], non_zeros[1]);
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, ManufacturedPressure, ::testing::ValuesIn(kSolvers),

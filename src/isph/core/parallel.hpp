@@ -3,7 +3,14 @@
 #include <cstddef>
 #include <limits>
 
+#include <omp.h>
+
 namespace isph {
+
+// The threads a parallel loop runs on, and which of them runs the current iteration (for per-thread
+// scratch storage).
+inline int thread_count() { return omp_get_max_threads(); }
+inline int thread_index() { return omp_get_thread_num(); }
 
 template <class F>
 void for_each_particle(std::size_t n, F&& f) {

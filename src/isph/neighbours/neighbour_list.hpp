@@ -1,7 +1,8 @@
 #pragma once
 // Neighbour lists in compressed rows, built once per position update: for every real particle i, the
 // points j (real or image, self included) with |r_ij| < support, with the kernel values and gradients
-// that every later sweep reuses.
+// that the sweeps reuse. The colour kernel's values are not stored: the colour function needs them only
+// on the rows that meet a solid particle, where it evaluates them from the distance.
 #include <cstdint>
 #include <vector>
 
@@ -16,7 +17,6 @@ struct NeighbourList {
   std::vector<std::int32_t> index;   // j, an index into Points
   std::vector<double> W;             // W(r_ij) of the main kernel
   std::vector<Vec2> gradW;           // grad_i W_ij = W'(r) r_ij / r
-  std::vector<double> W_colour;      // W(r_ij) of the colour kernel
 
   std::size_t rows() const { return offset.empty() ? 0 : offset.size() - 1; }
   std::int64_t begin(std::size_t i) const { return offset[i]; }
@@ -24,7 +24,7 @@ struct NeighbourList {
   std::size_t pairs() const { return index.size(); }
 
   // Rebuild for all real points of `points`; `grid` is re-binned over all points.
-  void build(const Points& points, const Kernel& kernel, const Kernel& colour_kernel, CellGrid& grid);
+  void build(const Points& points, const Kernel& kernel, CellGrid& grid);
 
  private:
   std::vector<std::int32_t> count_;

@@ -17,7 +17,19 @@ struct Neighbourhood {
 
   double volume(std::int32_t j) const { return 1.0 / psi[points.parent[j]]; }
   Vec2 r_ij(std::size_t i, std::int32_t j) const { return points.position[i] - points.position[j]; }
+  // W_ij of another kernel than the list's, evaluated from the distance.
+  template <class K>
+  double W(const K& kernel, std::size_t i, std::int32_t j) const {
+    return kernel.W(norm(r_ij(i, j)));
+  }
 };
+
+// psi_i = sum_j W_ij, the number density that gives the volumes V_j = 1 / psi_j.
+inline double number_density(const Neighbourhood& nb, std::size_t i) {
+  double psi = 0.0;
+  for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) psi += nb.list.W[k];
+  return psi;
+}
 
 // The corrective tensor of particle i: its inverse (for Eq. 18) and the Laplacian factor of Eq. (20).
 struct Correction {

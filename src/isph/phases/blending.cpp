@@ -1,29 +1,42 @@
 #include "isph/phases/blending.hpp"
 
+#include <algorithm>
+
 #include "isph/core/parallel.hpp"
 
 namespace isph {
 
-void blend_phases(const Neighbourhood& nb, const std::vector<BodyConfig>& bodies, Blending viscosity_blending,
-                  Blending density_blending, ParticleSet& particles) {
+void blend_phases(const Neighbourhood& nb, const Kernel& colour_kernel, const std::vector<BodyConfig>& bodies,
+                  Blending viscosity_blending, Blending density_blending, ParticleSet& particles) {
   const auto& phase = particles.phase;
-  for_each_particle(nb.points.n_real, [&](std::size_t i) {
-    double all = 0.0, solid = 0.0, solid_rho = 0.0, solid_mu = 0.0;
-    for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
-      const double w = nb.list.W_colour[k];
-      const std::int32_t b = phase[nb.points.parent[nb.list.index[k]]];
-      all += w;
-      if (b != fluid_phase) {
-        solid += w;
-        solid_rho += w * bodies[b].density_ratio;
-        solid_mu += w * bodies[b].viscosity_ratio;
+  colour_kernel.visit([&](const auto& kernel) {
+    for_each_particle(nb.points.n_real, [&](std::size_t i) {
+      double all = 0.0, solid = 0.0, solid_rho = 0.0, solid_mu = 0.0;
+      // A row of fluid points only has c = 0 whatever its weights: the kernel is evaluated on the others.
+      if (std::all_of(nb.list.index.begin() + nb.list.begin(i), nb.list.index.begin() + nb.list.end(i),
+                      [&](std::int32_t j) { return phase[nb.points.parent[j]] == fluid_phase; })) {
+        particles.colour[i] = 0.0;
+        particles.density[i] = blend(density_blending, 0.0, 1.0, 1.0);
+        particles.viscosity[i] = blend(viscosity_blending, 0.0, 1.0, 1.0);
+        return;
       }
-    }
-    const double c = all > 0.0 ? solid / all : 0.0;
-    const double rho_s = solid > 0.0 ? solid_rho / solid : 1.0, mu_s = solid > 0.0 ? solid_mu / solid : 1.0;
-    particles.colour[i] = c;
-    particles.density[i] = blend(density_blending, c, rho_s, 1.0);
-    particles.viscosity[i] = blend(viscosity_blending, c, mu_s, 1.0);
+      for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
+        const auto j = nb.list.index[k];
+        const double w = nb.W(kernel, i, j);
+        const std::int32_t b = phase[nb.points.parent[j]];
+        all += w;
+        if (b != fluid_phase) {
+          solid += w;
+          solid_rho += w * bodies[b].density_ratio;
+          solid_mu += w * bodies[b].viscosity_ratio;
+        }
+      }
+      const double c = all > 0.0 ? solid / all : 0.0;
+      const double rho_s = solid > 0.0 ? solid_rho / solid : 1.0, mu_s = solid > 0.0 ? solid_mu / solid : 1.0;
+      particles.colour[i] = c;
+      particles.density[i] = blend(density_blending, c, rho_s, 1.0);
+      particles.viscosity[i] = blend(viscosity_blending, c, mu_s, 1.0);
+    });
   });
 }
 

@@ -1,6 +1,10 @@
 // hypre's BoomerAMG as preconditioner of BiCGSTAB, behind the LinearSolver interface (notes §8). The
-// matrix is handed to hypre row by row straight from the compressed rows of the assembled PPE.
+// matrix is the assembled PPE's own compressed rows: hypre works on them without a copy.
 #include "isph/pressure/hypre_solver.hpp"
+
+#ifdef ISPH_HAVE_HYPRE
+#include "isph/pressure/hypre_amg.hpp"
+#endif
 
 #ifdef ISPH_HAVE_HYPRE
 #include <HYPRE.h>
@@ -51,40 +55,37 @@ void ensure_mpi() {
   (void)ready;
 }
 
-// A hypre ParCSR matrix filled straight from the compressed rows of A (one process: all of it is the
-// "diagonal" block). hypre wants each row's diagonal entry first.
+// A hypre ParCSR matrix of n rows on this process (all of it is the "diagonal" block) that works on the
+// PPE's compressed rows in place: the block points at their columns and values, which it does not own,
+// and keeps its own copy of the row starts only (hypre frees that array itself).
 class HypreMatrix {
  public:
-  explicit HypreMatrix(const SparseMatrix& A) {
-    const auto n = static_cast<HYPRE_Int>(A.rows());
-    const auto nnz = static_cast<HYPRE_Int>(A.nonZeros());
+  explicit HypreMatrix(int n) {
+    static_assert(sizeof(HYPRE_Int) == sizeof(std::int32_t), "hypre built with 32-bit local indices");
     HYPRE_BigInt starts[2] = {0, n};
-    par_ = hypre_ParCSRMatrixCreate(MPI_COMM_WORLD, n, n, starts, starts, 0, nnz, 0);
+    par_ = hypre_ParCSRMatrixCreate(MPI_COMM_WORLD, n, n, starts, starts, 0, 0, 0);
     hypre_ParCSRMatrixInitialize(par_);
-    hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(par_);
-    HYPRE_Int* row = hypre_CSRMatrixI(diag);
-    HYPRE_Int* col = hypre_CSRMatrixJ(diag);
-    double* value = hypre_CSRMatrixData(diag);
-    const std::int32_t* outer = A.outerIndexPtr();
-    std::copy_n(outer, n + 1, row);
-#pragma omp parallel for schedule(static)
-    for (HYPRE_Int i = 0; i < n; ++i) {
-      std::copy(A.innerIndexPtr() + outer[i], A.innerIndexPtr() + outer[i + 1], col + outer[i]);
-      std::copy(A.valuePtr() + outer[i], A.valuePtr() + outer[i + 1], value + outer[i]);
-      for (HYPRE_Int k = outer[i]; k < outer[i + 1]; ++k)
-        if (col[k] == i) {
-          std::swap(col[k], col[outer[i]]);
-          std::swap(value[k], value[outer[i]]);
-          break;
-        }
-    }
-    hypre_ParCSRMatrixSetNumNonzeros(par_);
+    hypre_CSRMatrixSetDataOwner(hypre_ParCSRMatrixDiag(par_), 0);
   }
   ~HypreMatrix() {
-    if (!mpi_finalised()) hypre_ParCSRMatrixDestroy(par_);
+    if (mpi_finalised()) return;
+    hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(par_);
+    hypre_CSRMatrixJ(diag) = nullptr;
+    hypre_CSRMatrixData(diag) = nullptr;
+    hypre_ParCSRMatrixDestroy(par_);
   }
   HypreMatrix(const HypreMatrix&) = delete;
   HypreMatrix& operator=(const HypreMatrix&) = delete;
+
+  // Point the matrix at A, which must stay unchanged and alive while hypre uses it.
+  void view(const CsrMatrix& A) {
+    hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(par_);
+    std::copy(A.row_start.begin(), A.row_start.end(), hypre_CSRMatrixI(diag));
+    hypre_CSRMatrixJ(diag) = const_cast<HYPRE_Int*>(A.column.data());
+    hypre_CSRMatrixData(diag) = const_cast<double*>(A.value.data());
+    hypre_CSRMatrixNumNonzeros(diag) = A.non_zeros();
+    hypre_ParCSRMatrixSetNumNonzeros(par_);
+  }
   HYPRE_ParCSRMatrix parcsr() const { return reinterpret_cast<HYPRE_ParCSRMatrix>(par_); }
 
  private:
@@ -113,6 +114,25 @@ class HypreVector {
   hypre_ParVector* par_;
 };
 
+}  // namespace
+
+HYPRE_Solver make_amg_preconditioner() {
+  HYPRE_Solver amg = nullptr;
+  HYPRE_BoomerAMGCreate(&amg);
+  HYPRE_BoomerAMGSetCoarsenType(amg, 10);  // HMIS
+  HYPRE_BoomerAMGSetInterpType(amg, 6);    // extended+i
+  HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
+  HYPRE_BoomerAMGSetStrongThreshold(amg, 0.25);
+  HYPRE_BoomerAMGSetRelaxType(amg, 6);  // hybrid symmetric Gauss-Seidel
+  HYPRE_BoomerAMGSetNumSweeps(amg, 1);
+  HYPRE_BoomerAMGSetMaxIter(amg, 1);
+  HYPRE_BoomerAMGSetTol(amg, 0.0);
+  HYPRE_BoomerAMGSetPrintLevel(amg, 0);
+  return amg;
+}
+
+namespace {
+
 // The Krylov solver calls this instead of BoomerAMG's setup: the hierarchy is set up by refresh() and
 // reused while it keeps the iteration count low (the matrix changes little from one step to the next).
 HYPRE_Int keep_hierarchy(HYPRE_Solver, HYPRE_ParCSRMatrix, HYPRE_ParVector, HYPRE_ParVector) { return 0; }
@@ -125,20 +145,21 @@ class HypreBiCGSTAB final : public LinearSolver {
   }
   ~HypreBiCGSTAB() override { release(); }
 
-  SolveReport solve(const SparseMatrix& A, const Vector& b, Vector& x) override {
-    const int n = static_cast<int>(A.rows());
+  SolveReport solve(const CsrMatrix& A, const Vector& b, Vector& x) override {
+    const int n = A.rows();
     if (b.norm() == 0.0) {
       x.setZero();
       return {true, 0, 0.0};
     }
     if (n != size_) {
       release();
+      matrix_ = std::make_unique<HypreMatrix>(n);
       b_ = std::make_unique<HypreVector>(n);
       x_ = std::make_unique<HypreVector>(n);
     }
     size_ = n;
-    matrix_ = std::make_shared<HypreMatrix>(A);
-    if (!hierarchy_matrix_ || steps_on_hierarchy_ >= max_reuse_) refresh(b, x);
+    matrix_->view(A);
+    if (!amg_ || steps_on_hierarchy_ >= max_reuse_) refresh(b, x);
     guess_ = x;
     SolveReport report = run(b, x);
     // A hierarchy that has aged (more iterations than right after its setup, or no convergence: BiCGSTAB
@@ -156,24 +177,15 @@ class HypreBiCGSTAB final : public LinearSolver {
 
  private:
 
-  // Build a new BoomerAMG hierarchy on this step's matrix (hypre keeps a pointer to its fine level, so the
-  // matrix is kept alive with the hierarchy).
+  // Build a new BoomerAMG hierarchy on this step's matrix. Its coarse levels are kept; every solve puts
+  // the matrix it is given in as the fine level (hypre_BoomerAMGSolve sets A_array[0] = A), so nothing of
+  // the matrix of the set-up step is used later.
   void refresh(const Vector& b, Vector& x) {
     release();
-    hierarchy_matrix_ = matrix_;
-    HYPRE_BoomerAMGCreate(&amg_);
-    HYPRE_BoomerAMGSetCoarsenType(amg_, 10);  // HMIS
-    HYPRE_BoomerAMGSetInterpType(amg_, 6);    // extended+i
-    HYPRE_BoomerAMGSetPMaxElmts(amg_, 4);
-    HYPRE_BoomerAMGSetStrongThreshold(amg_, 0.25);
-    HYPRE_BoomerAMGSetRelaxType(amg_, 6);  // hybrid symmetric Gauss-Seidel
-    HYPRE_BoomerAMGSetNumSweeps(amg_, 1);
-    HYPRE_BoomerAMGSetMaxIter(amg_, 1);
-    HYPRE_BoomerAMGSetTol(amg_, 0.0);
-    HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
+    amg_ = make_amg_preconditioner();
     b_->set(b);
     x_->set(x);
-    HYPRE_BoomerAMGSetup(amg_, hierarchy_matrix_->parcsr(), b_->par(), x_->par());
+    HYPRE_BoomerAMGSetup(amg_, matrix_->parcsr(), b_->par(), x_->par());
     HYPRE_ParCSRBiCGSTABCreate(MPI_COMM_WORLD, &krylov_);
     HYPRE_ParCSRBiCGSTABSetTol(krylov_, tolerance_);
     HYPRE_ParCSRBiCGSTABSetMaxIter(krylov_, max_iterations_);
@@ -201,7 +213,6 @@ class HypreBiCGSTAB final : public LinearSolver {
     if (amg_) HYPRE_BoomerAMGDestroy(amg_);
     krylov_ = nullptr;
     amg_ = nullptr;
-    hierarchy_matrix_.reset();
   }
 
   double tolerance_;
@@ -210,8 +221,8 @@ class HypreBiCGSTAB final : public LinearSolver {
   int size_ = 0;
   int steps_on_hierarchy_ = 0, fresh_iterations_ = 0;
   HYPRE_Solver amg_ = nullptr, krylov_ = nullptr;
-  std::shared_ptr<HypreMatrix> hierarchy_matrix_, matrix_;
-  std::unique_ptr<HypreVector> b_, x_;  // right-hand side and solution, reused while the size stays
+  std::unique_ptr<HypreMatrix> matrix_;  // a view of the PPE's matrix, reused while the size stays
+  std::unique_ptr<HypreVector> b_, x_;   // right-hand side and solution, likewise
   Vector guess_;
 };
 

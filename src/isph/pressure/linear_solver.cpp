@@ -1,6 +1,7 @@
 #include "isph/pressure/linear_solver.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
+#include <algorithm>
 #include <limits>
 
 #include "isph/pressure/hypre_solver.hpp"
@@ -9,6 +10,30 @@ namespace isph {
 
 namespace {
 
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, std::int32_t>;
+
+// Eigen's solvers want each row's columns in ascending order: A's rows, with the diagonal put back.
+void copy_sorted(const CsrMatrix& A, SparseMatrix& out) {
+  const std::int32_t n = A.rows();
+  out.resize(n, n);
+  out.resizeNonZeros(A.non_zeros());
+  std::copy(A.row_start.begin(), A.row_start.end(), out.outerIndexPtr());
+#pragma omp parallel for schedule(static)
+  for (std::int32_t i = 0; i < n; ++i) {
+    std::int32_t* col = out.innerIndexPtr();
+    double* val = out.valuePtr();
+    for (std::int32_t a = A.row_start[i]; a < A.row_start[i + 1]; ++a) {
+      std::int32_t b = a;
+      for (; b > A.row_start[i] && col[b - 1] > A.column[a]; --b) {
+        col[b] = col[b - 1];
+        val[b] = val[b - 1];
+      }
+      col[b] = A.column[a];
+      val[b] = A.value[a];
+    }
+  }
+}
+
 template <class Preconditioner>
 class EigenBiCGSTAB final : public LinearSolver {
  public:
@@ -16,7 +41,9 @@ class EigenBiCGSTAB final : public LinearSolver {
     solver_.setTolerance(tolerance);
     solver_.setMaxIterations(max_iterations);
   }
-  SolveReport solve(const SparseMatrix& A, const Vector& b, Vector& x) override {
+  SolveReport solve(const CsrMatrix& matrix, const Vector& b, Vector& x) override {
+    copy_sorted(matrix, A_);
+    const SparseMatrix& A = A_;
     solver_.compute(A);
     if (solver_.info() != Eigen::Success) return {false, 0, std::numeric_limits<double>::quiet_NaN()};
     x = solver_.solveWithGuess(b, x);
@@ -26,6 +53,7 @@ class EigenBiCGSTAB final : public LinearSolver {
   }
 
  private:
+  SparseMatrix A_;
   Eigen::BiCGSTAB<SparseMatrix, Preconditioner> solver_;
 };
 

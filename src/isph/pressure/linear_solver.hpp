@@ -5,10 +5,10 @@
 #include <Eigen/Sparse>
 
 #include "isph/cases/case.hpp"
+#include "isph/pressure/csr_matrix.hpp"
 
 namespace isph {
 
-using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, std::int32_t>;
 using Vector = Eigen::VectorXd;
 
 struct SolveReport {
@@ -21,7 +21,7 @@ class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
   // Solve A x = b to the relative tolerance, starting from the x given (warm start).
-  virtual SolveReport solve(const SparseMatrix& A, const Vector& b, Vector& x) = 0;
+  virtual SolveReport solve(const CsrMatrix& A, const Vector& b, Vector& x) = 0;
 };
 
 // amg_reuse: steps one AMG hierarchy may serve (bicgstab-amg only).

@@ -1,12 +1,38 @@
 #include "isph/pressure/ppe.hpp"
 
 #include <algorithm>
+#include <cassert>
 
 #include "isph/core/parallel.hpp"
+#include "isph/core/storage.hpp"
 
 namespace isph {
 
 namespace {
+
+// The number of distinct columns of row i: its real neighbours (self included), and the parents of its
+// images that are neither real neighbours nor parents of an earlier image.
+std::int32_t distinct_columns(const NeighbourList& list, const Points& points, std::size_t i) {
+  const auto n_real = static_cast<std::int32_t>(points.n_real);
+  const auto first = list.begin(i), last = list.end(i);
+  std::int32_t count = 0;
+  for (auto k = first; k < last; ++k) {
+    const std::int32_t j = list.index[k];
+    if (j < n_real) {
+      ++count;
+      continue;
+    }
+    const std::int32_t p = points.parent[j];
+    bool seen = false;
+    for (auto q = first; q < last && !seen; ++q) {
+      const std::int32_t jq = list.index[q];
+      seen = jq < n_real ? jq == p : (q < k && points.parent[jq] == p);
+    }
+    count += !seen;
+  }
+  return count;
+}
+
 // Merge the (column, value) entries of one row in place: sort by column, add duplicates; returns the count.
 std::int32_t merge_row(std::int32_t* col, double* val, std::int32_t n) {
   for (std::int32_t a = 1; a < n; ++a)  // insertion sort: rows hold a few dozen entries
@@ -26,55 +52,62 @@ std::int32_t merge_row(std::int32_t* col, double* val, std::int32_t n) {
   }
   return out;
 }
+
 }  // namespace
 
 void PressureSystem::assemble(const Neighbourhood& nb, const Correction& c, const std::vector<double>& rho,
                               double eta2, std::int32_t pinned) {
   const std::size_t n = nb.points.n_real;
-  const std::size_t staged = nb.list.pairs() + n;
-  staged_col_.resize(staged);
-  staged_val_.resize(staged);
-  row_count_.resize(n);
+  const auto pinned_row = static_cast<std::size_t>(pinned);
 
-  // Stage row i at [offset_i + i, ...): its neighbours mapped to parents, plus the diagonal.
+  // Pass 1: the length of every merged row, hence the row starts.
+  resize_for_overwrite(row_length_, n);
   for_each_particle(n, [&](std::size_t i) {
-    const auto first = nb.list.begin(i) + static_cast<std::int64_t>(i);
-    std::int32_t* col = &staged_col_[first];
-    double* val = &staged_val_[first];
-    std::int32_t m = 0;
-    if (static_cast<std::int32_t>(i) == pinned) {
-      col[0] = pinned;
-      val[0] = 1.0;
-      row_count_[i] = 1;
+    row_length_[i] = i == pinned_row ? 1 : distinct_columns(nb.list, nb.points, i);
+  });
+  resize_for_overwrite(A_.row_start, n + 1);
+  A_.row_start[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) A_.row_start[i + 1] = A_.row_start[i] + row_length_[i];
+  resize_for_overwrite(A_.column, static_cast<std::size_t>(A_.row_start[n]));
+  resize_for_overwrite(A_.value, static_cast<std::size_t>(A_.row_start[n]));
+  scratch_.resize(static_cast<std::size_t>(thread_count()));
+
+  // Pass 2: each row staged (neighbours mapped to parents, plus the diagonal), merged, and written with the
+  // diagonal first.
+  for_each_particle(n, [&](std::size_t i) {
+    std::int32_t* out_col = &A_.column[static_cast<std::size_t>(A_.row_start[i])];
+    double* out_val = &A_.value[static_cast<std::size_t>(A_.row_start[i])];
+    if (i == pinned_row) {
+      out_col[0] = pinned;
+      out_val[0] = 1.0;
       return;
     }
+    RowScratch& row = scratch_[static_cast<std::size_t>(thread_index())];
+    const auto staged = static_cast<std::size_t>(nb.list.end(i) - nb.list.begin(i)) + 1;
+    if (row.column.size() < staged) {
+      row.column.resize(staged);
+      row.value.resize(staged);
+    }
+    std::int32_t m = 0;
     double diagonal = 0.0;
     for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
       const std::int32_t p = nb.points.parent[nb.list.index[k]];
       // Eq. (20) with 2/(rho_i + rho_j): lap p_i = sum_j w_ij (p_i - p_j); A = -L.
       const double w = laplacian_weight(nb, c, i, k, eta2) * 2.0 / (rho[i] + rho[p]);
       diagonal -= w;
-      col[m] = p;
-      val[m] = w;
+      row.column[m] = p;
+      row.value[m] = w;
       ++m;
     }
-    col[m] = static_cast<std::int32_t>(i);
-    val[m] = diagonal;
-    row_count_[i] = merge_row(col, val, m + 1);
-  });
-
-  if (A_.rows() != static_cast<Eigen::Index>(n)) A_.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  std::int32_t* outer = A_.outerIndexPtr();
-  outer[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) outer[i + 1] = outer[i] + row_count_[i];
-  A_.resizeNonZeros(outer[n]);
-  outer = A_.outerIndexPtr();
-  std::int32_t* inner = A_.innerIndexPtr();
-  double* values = A_.valuePtr();
-  for_each_particle(n, [&](std::size_t i) {
-    const auto first = nb.list.begin(i) + static_cast<std::int64_t>(i);
-    std::copy_n(&staged_col_[first], row_count_[i], inner + outer[i]);
-    std::copy_n(&staged_val_[first], row_count_[i], values + outer[i]);
+    row.column[m] = static_cast<std::int32_t>(i);
+    row.value[m] = diagonal;
+    const std::int32_t merged = merge_row(row.column.data(), row.value.data(), m + 1);
+    assert(merged == row_length_[i]);
+    std::copy_n(row.column.data(), merged, out_col);
+    std::copy_n(row.value.data(), merged, out_val);
+    const auto d = std::find(out_col, out_col + merged, static_cast<std::int32_t>(i)) - out_col;
+    std::swap(out_col[0], out_col[d]);
+    std::swap(out_val[0], out_val[d]);
   });
 }
 

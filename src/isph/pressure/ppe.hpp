@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "isph/operators/operators.hpp"
-#include "isph/pressure/linear_solver.hpp"
+#include "isph/pressure/csr_matrix.hpp"
 
 namespace isph {
 
@@ -17,12 +17,16 @@ class PressureSystem {
   // Assemble A = -L(1/rho) in compressed rows, in parallel; `pinned` is the row replaced by p = 0.
   void assemble(const Neighbourhood& nb, const Correction& c, const std::vector<double>& rho, double eta2,
                 std::int32_t pinned);
-  const SparseMatrix& matrix() const { return A_; }
+  const CsrMatrix& matrix() const { return A_; }
 
  private:
-  SparseMatrix A_;
-  std::vector<std::int32_t> row_count_, staged_col_;
-  std::vector<double> staged_val_;
+  struct RowScratch {  // one thread's unmerged row
+    std::vector<std::int32_t> column;
+    std::vector<double> value;
+  };
+  CsrMatrix A_;
+  std::vector<std::int32_t> row_length_;
+  std::vector<RowScratch> scratch_;
 };
 
 }  // namespace isph

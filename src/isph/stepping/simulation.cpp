@@ -102,19 +102,15 @@ void Simulation::find_neighbours() {
   ScopedTimer timer(times_.neighbours);
   std::copy(particles_.position.begin(), particles_.position.end(), points_.position.begin());
   walls_->add_images(points_, kernel_.support());
-  neighbours_.build(points_, kernel_, colour_kernel_, grid_);
+  neighbours_.build(points_, kernel_, grid_);
 }
 
 void Simulation::update_phases() {
   ScopedTimer timer(times_.operators);
-  for_each_particle(points_.n_real, [&](std::size_t i) {
-    double psi = 0.0;  // psi_i = sum_j W_ij
-    for (auto k = neighbours_.begin(i); k < neighbours_.end(i); ++k) psi += neighbours_.W[k];
-    particles_.number_density[i] = psi;
-  });
   const Neighbourhood nb = neighbourhood();
+  for_each_particle(points_.n_real, [&](std::size_t i) { particles_.number_density[i] = number_density(nb, i); });
   compute_correction(nb, config_.numerics.tensor_det_min, correction_);
-  blend_phases(nb, config_.bodies, config_.numerics.viscosity_blending, config_.numerics.density_blending,
+  blend_phases(nb, colour_kernel_, config_.bodies, config_.numerics.viscosity_blending, config_.numerics.density_blending,
                particles_);
 }
 
