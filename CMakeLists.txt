@@ -39,13 +39,22 @@ if(HYPRE_LIBRARY AND HYPRE_INCLUDE_DIR AND MPI_CXX_FOUND)
   message(STATUS "isph: hypre found: ${HYPRE_LIBRARY}")
   target_include_directories(isph_core SYSTEM PRIVATE ${HYPRE_INCLUDE_DIR})
   target_link_libraries(isph_core PRIVATE ${HYPRE_LIBRARY} MPI::MPI_CXX)
-  target_compile_definitions(isph_core PUBLIC ISPH_HAVE_HYPRE)
+  target_compile_definitions(isph_core PUBLIC ISPH_HAVE_HYPRE
+                                     PRIVATE ISPH_PRESSURE_WORKER="${CMAKE_BINARY_DIR}/isph_pressure_worker")
+  # The helper rank of a pressure solve on several MPI ranks (numerics.ppe_ranks).
+  add_executable(isph_pressure_worker src/app/pressure_worker.cpp)
+  target_include_directories(isph_pressure_worker SYSTEM PRIVATE ${HYPRE_INCLUDE_DIR})
+  target_link_libraries(isph_pressure_worker PRIVATE isph_core ${HYPRE_LIBRARY} MPI::MPI_CXX)
+  set_target_properties(isph_pressure_worker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 else()
   message(STATUS "isph: hypre not found; numerics.ppe_solver = \"bicgstab-amg\" is unavailable")
 endif()
 
 add_executable(isph src/app/main.cpp)
 target_link_libraries(isph PRIVATE isph_core CLI11::CLI11)
+if(TARGET isph_pressure_worker)
+  add_dependencies(isph isph_pressure_worker)
+endif()
 set_target_properties(isph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 find_package(benchmark QUIET)

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "isph/cases/case.hpp"
-#include "isph/pressure/hypre_amg.hpp"
+#include "isph/pressure/hypre_system.hpp"
 #include "isph/stepping/simulation.hpp"
 
 namespace {

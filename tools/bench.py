@@ -2,7 +2,8 @@
 """Benchmarks of isph, written to results/bench/.
 
   phases.json   Google Benchmark output of build/isph_bench (each phase at d/dx = 9, 18, 36, 72)
-  scaling.csv   time per step and peak memory per particle of short runs at those resolutions
+  scaling.csv   time per step and peak memory per particle of short runs at those resolutions, with the
+                pressure solved on one process and on two ranks (numerics.ppe_ranks = 1, 2)
   ranks.csv     hypre's own solve of the PPE on one and on two MPI ranks (build/isph_two_rank_solve)
   run.json      the whole-run benchmark: C100 at d/dx = 18 from t = 0 to 40 (its summary.json)
   table.md      all of it as tables
@@ -17,6 +18,7 @@ import os
 import shutil
 import subprocess
 import sys
+import time
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 OUT = ROOT / "results" / "bench"
@@ -33,22 +35,55 @@ def run_phases(quick):
     return json.loads(out.read_text())["benchmarks"]
 
 
-def short_run(resolution, steps):
-    """Time per step (phase times, set-up excluded) and peak memory of a short C100 run."""
-    directory = OUT / f"scaling_r{resolution}"
+def peak_of(pids):
+    """The peak resident memory (VmHWM, KiB) of each of these processes that is still running."""
+    peaks = {}
+    for pid in pids:
+        try:
+            for line in open(f"/proc/{pid}/status"):
+                if line.startswith("VmHWM:"):
+                    peaks[pid] = int(line.split()[1])
+        except OSError:
+            pass
+    return peaks
+
+
+def helper_pids():
+    """The pressure helper ranks now running (children of MPI's daemon, not of the run)."""
+    pids = []
+    for entry in pathlib.Path("/proc").iterdir():
+        try:
+            if entry.name.isdigit() and (entry / "comm").read_text().strip() == "isph_pressure_w":
+                pids.append(int(entry.name))
+        except OSError:
+            pass
+    return pids
+
+
+def short_run(resolution, steps, ranks):
+    """Time per step (phase times, set-up excluded) and peak memory of a short C100 run: the run's own peak
+    (from wait4) plus, with helper ranks, theirs (their VmHWM, read every 0.2 s until they end)."""
+    directory = OUT / f"scaling_r{resolution}_ranks{ranks}"
     cmd = [str(ISPH), "run", str(ROOT / "cases/paper/C100.toml"), "--out", str(directory),
            "--set", f"numerics.resolution={resolution}", "--set", f"numerics.max_steps={steps}",
+           "--set", f"numerics.ppe_ranks={ranks}",
            "--set", "output.snapshot_interval=0", "--set", "output.plots=false"]
     child = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    _, status, usage = os.wait4(child.pid, 0)  # this run's own peak resident memory
+    helper_peaks = {}
+    while True:
+        pid, status, usage = os.wait4(child.pid, os.WNOHANG)  # the run's own peak resident memory
+        if pid == child.pid:
+            break
+        helper_peaks.update(peak_of(helper_pids()))
+        time.sleep(0.2)
     child.returncode = os.waitstatus_to_exitcode(status)
     if child.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} exited with {child.returncode}")
-    peak_kib = usage.ru_maxrss
     summary = json.loads((directory / "summary.json").read_text())
+    peak_kib = usage.ru_maxrss + sum(helper_peaks.values())
     phases = summary["phase_seconds"]
     step_seconds = sum(phases[k] for k in ("neighbours", "operators", "assembly", "solve")) / summary["steps"]
-    return {"resolution": resolution, "particles": summary["particles"], "steps": summary["steps"],
+    return {"resolution": resolution, "ranks": ranks, "particles": summary["particles"], "steps": summary["steps"],
             "seconds_per_step": step_seconds, "peak_bytes_per_particle": 1024.0 * peak_kib / summary["particles"]}
 
 
@@ -94,17 +129,24 @@ def main(argv):
                   "|---|---|---|---|---|---|---|"]
         lines += ["| " + " | ".join(r) + " |" for r in ranks]
 
-    rows = [short_run(r, 20) for r in (RESOLUTIONS[:3] if quick else RESOLUTIONS)]
+    by_ranks = {ranks: [short_run(r, 20, ranks) for r in (RESOLUTIONS[:3] if quick else RESOLUTIONS)]
+                for ranks in (1, 2)}
     with open(OUT / "scaling.csv", "w") as f:
-        f.write("resolution,particles,seconds_per_step,peak_bytes_per_particle\n")
+        f.write("ppe_ranks,resolution,particles,seconds_per_step,peak_bytes_per_particle\n")
+        for rows in by_ranks.values():
+            for r in rows:
+                f.write(f"{r['ranks']},{r['resolution']},{r['particles']},{r['seconds_per_step']:.5f},"
+                        f"{r['peak_bytes_per_particle']:.0f}\n")
+    lines += ["", "## Scaling (C100 box, 20 steps from rest; time per step excludes set-up and output; peak memory"
+              " of the run plus its helper ranks)", "",
+              "| ppe_ranks | d/dx | particles | s per step | particle-steps/s | peak bytes/particle |",
+              "|---|---|---|---|---|---|"]
+    for rows in by_ranks.values():
         for r in rows:
-            f.write(f"{r['resolution']},{r['particles']},{r['seconds_per_step']:.5f},{r['peak_bytes_per_particle']:.0f}\n")
-    lines += ["", "## Scaling (C100 box, 20 steps from rest; time per step excludes set-up and output)", "",
-              "| d/dx | particles | s per step | particle-steps/s | peak bytes/particle |", "|---|---|---|---|---|"]
-    for r in rows:
-        lines.append(f"| {r['resolution']} | {r['particles']} | {r['seconds_per_step']:.4f} | "
-                     f"{r['particles'] / r['seconds_per_step']:.3g} | {r['peak_bytes_per_particle']:.0f} |")
-    lines += ["", f"Fitted exponent of time per step against N: {fit_exponent(rows):.3f}"]
+            lines.append(f"| {r['ranks']} | {r['resolution']} | {r['particles']} | {r['seconds_per_step']:.4f} | "
+                         f"{r['particles'] / r['seconds_per_step']:.3g} | {r['peak_bytes_per_particle']:.0f} |")
+    lines += [""] + [f"Fitted exponent of time per step against N, ppe_ranks = {k}: {fit_exponent(rows):.3f}"
+                     for k, rows in by_ranks.items()]
 
     if not quick and "--no-run" not in argv:
         directory = OUT / "run_C100_r18"

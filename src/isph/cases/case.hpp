@@ -94,6 +94,7 @@ struct NumericsConfig {
   double ppe_tolerance = 1e-8;
   int ppe_max_iterations = 2000;
   int ppe_amg_reuse = 20;        // steps one BoomerAMG hierarchy may serve (1: a new one every step)
+  int ppe_ranks = 1;             // MPI ranks of the bicgstab-amg solve (this process and ppe_ranks - 1 helpers)
   int reorder_interval = 20;     // steps between reorderings of particles by cell
   int max_steps = 0;             // 0: no limit
 };

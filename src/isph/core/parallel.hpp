@@ -11,6 +11,9 @@ namespace isph {
 // scratch storage).
 inline int thread_count() { return omp_get_max_threads(); }
 inline int thread_index() { return omp_get_thread_num(); }
+// Put the pool's idle threads to sleep now: after a parallel loop they spin for some milliseconds, which
+// takes a core from another process that needs it at once (the helper ranks of the pressure solve).
+inline void release_idle_threads() { omp_pause_resource_all(omp_pause_soft); }
 
 template <class F>
 void for_each_particle(std::size_t n, F&& f) {

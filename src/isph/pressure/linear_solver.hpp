@@ -24,8 +24,9 @@ class LinearSolver {
   virtual SolveReport solve(const CsrMatrix& A, const Vector& b, Vector& x) = 0;
 };
 
-// amg_reuse: steps one AMG hierarchy may serve (bicgstab-amg only).
+// amg_reuse: steps one AMG hierarchy may serve; ranks: MPI ranks of the solve (both bicgstab-amg only: the
+// Eigen solvers run on this process, with its OpenMP threads).
 std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind, double tolerance, int max_iterations,
-                                                 int amg_reuse = 20);
+                                                 int amg_reuse = 20, int ranks = 1);
 
 }  // namespace isph

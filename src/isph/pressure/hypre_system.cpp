@@ -1,0 +1,195 @@
+// Built only with hypre (see CMakeLists.txt).
+#ifdef ISPH_HAVE_HYPRE
+#include "isph/pressure/hypre_system.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+
+namespace isph {
+
+bool mpi_finalised() {
+  int finalised = 0;
+  MPI_Finalized(&finalised);
+  return finalised != 0;
+}
+
+void ensure_mpi() {
+  static const bool ready = [] {
+#if defined(__SANITIZE_ADDRESS__)
+    __lsan::ScopedDisabler not_ours;  // OpenMPI's start-up allocations live until exit, by design
+#endif
+    int initialised = 0;
+    MPI_Initialized(&initialised);
+    if (!initialised) {
+      MPI_Init(nullptr, nullptr);
+      std::atexit([] {
+#if defined(__SANITIZE_ADDRESS__)
+        __lsan::ScopedDisabler not_ours;
+#endif
+        if (!mpi_finalised()) MPI_Finalize();
+      });
+    }
+    HYPRE_Init();
+    return true;
+  }();
+  (void)ready;
+}
+
+HYPRE_Solver make_amg_preconditioner() {
+  HYPRE_Solver amg = nullptr;
+  HYPRE_BoomerAMGCreate(&amg);
+  HYPRE_BoomerAMGSetCoarsenType(amg, 10);  // HMIS
+  HYPRE_BoomerAMGSetInterpType(amg, 6);    // extended+i
+  HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
+  HYPRE_BoomerAMGSetStrongThreshold(amg, 0.25);
+  HYPRE_BoomerAMGSetRelaxType(amg, 6);  // hybrid symmetric Gauss-Seidel
+  HYPRE_BoomerAMGSetNumSweeps(amg, 1);
+  HYPRE_BoomerAMGSetMaxIter(amg, 1);
+  HYPRE_BoomerAMGSetTol(amg, 0.0);
+  HYPRE_BoomerAMGSetPrintLevel(amg, 0);
+  return amg;
+}
+
+namespace {
+// The Krylov solver calls this instead of BoomerAMG's set-up: the hierarchy is built by
+// rebuild_hierarchy() and reused while it keeps the iteration count low.
+HYPRE_Int keep_hierarchy(HYPRE_Solver, HYPRE_ParCSRMatrix, HYPRE_ParVector, HYPRE_ParVector) { return 0; }
+}  // namespace
+
+HypreSystem::HypreSystem(MPI_Comm comm, int n, int first, int count)
+    : comm_(comm), n_(n), first_(first), count_(count) {
+  static_assert(sizeof(HYPRE_Int) == sizeof(std::int32_t), "hypre built with 32-bit local indices");
+  ensure_mpi();
+  MPI_Comm_size(comm_, &ranks_);
+  HYPRE_BigInt starts[2] = {first, first + count};
+  b_ = hypre_ParVectorCreate(comm_, n, starts);
+  x_ = hypre_ParVectorCreate(comm_, n, starts);
+  hypre_ParVectorInitialize(b_);
+  hypre_ParVectorInitialize(x_);
+  if (ranks_ == 1) {  // one matrix object for the whole run, pointed at each step's rows
+    A_ = hypre_ParCSRMatrixCreate(comm_, n, n, starts, starts, 0, 0, 0);
+    hypre_ParCSRMatrixInitialize(A_);
+    hypre_CSRMatrixSetDataOwner(hypre_ParCSRMatrixDiag(A_), 0);
+  }
+}
+
+HypreSystem::~HypreSystem() {
+  if (mpi_finalised()) return;
+  release_solvers();
+  destroy_matrix();
+  hypre_ParVectorDestroy(b_);
+  hypre_ParVectorDestroy(x_);
+}
+
+void HypreSystem::destroy_matrix() {
+  if (!A_) return;
+  hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(A_);
+  if (!hypre_CSRMatrixOwnsData(diag)) {  // the PPE's own arrays
+    hypre_CSRMatrixJ(diag) = nullptr;
+    hypre_CSRMatrixData(diag) = nullptr;
+  }
+  hypre_ParCSRMatrixDestroy(A_);
+  A_ = nullptr;
+}
+
+void HypreSystem::set_rows(const RowBlock& rows) {
+  if (ranks_ == 1)
+    view_rows(rows);
+  else
+    split_rows(rows);
+}
+
+void HypreSystem::view_rows(const RowBlock& rows) {
+  hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(A_);
+  std::copy_n(rows.row_start, count_ + 1, hypre_CSRMatrixI(diag));
+  hypre_CSRMatrixJ(diag) = const_cast<HYPRE_Int*>(rows.column);
+  hypre_CSRMatrixData(diag) = const_cast<double*>(rows.value);
+  hypre_CSRMatrixNumNonzeros(diag) = rows.row_start[count_];
+  hypre_ParCSRMatrixSetNumNonzeros(A_);
+}
+
+// The columns of these rows go to the diagonal block (local index: column - first, diagonal first) and
+// the others to the off-diagonal block, numbered in the order of their global index.
+void HypreSystem::split_rows(const RowBlock& rows) {
+  const int last = first_ + count_, entries = rows.row_start[count_];
+  auto local = [&](std::int32_t c) { return c >= first_ && c < last; };
+  offd_columns_.clear();
+  for (int k = 0; k < entries; ++k)
+    if (!local(rows.column[k])) offd_columns_.push_back(rows.column[k]);
+  std::sort(offd_columns_.begin(), offd_columns_.end());
+  offd_columns_.erase(std::unique(offd_columns_.begin(), offd_columns_.end()), offd_columns_.end());
+  const int offd_entries = static_cast<int>(
+      std::count_if(rows.column, rows.column + entries, [&](std::int32_t c) { return !local(c); }));
+
+  destroy_matrix();
+  HYPRE_BigInt starts[2] = {first_, last};
+  A_ = hypre_ParCSRMatrixCreate(comm_, n_, n_, starts, starts, static_cast<HYPRE_Int>(offd_columns_.size()),
+                                entries - offd_entries, offd_entries);
+  hypre_ParCSRMatrixInitialize(A_);
+  hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(A_);
+  hypre_CSRMatrix* offd = hypre_ParCSRMatrixOffd(A_);
+  HYPRE_Int *di = hypre_CSRMatrixI(diag), *dj = hypre_CSRMatrixJ(diag), *oi = hypre_CSRMatrixI(offd),
+            *oj = hypre_CSRMatrixJ(offd);
+  double *dv = hypre_CSRMatrixData(diag), *ov = hypre_CSRMatrixData(offd);
+  int d = 0, o = 0;
+  for (int i = 0; i < count_; ++i) {
+    di[i] = d;
+    oi[i] = o;
+    for (int k = rows.row_start[i]; k < rows.row_start[i + 1]; ++k) {
+      const std::int32_t c = rows.column[k];
+      if (local(c)) {
+        dj[d] = c - first_;
+        dv[d++] = rows.value[k];
+      } else {
+        oj[o] = static_cast<HYPRE_Int>(std::lower_bound(offd_columns_.begin(), offd_columns_.end(), c) -
+                                       offd_columns_.begin());
+        ov[o++] = rows.value[k];
+      }
+    }
+  }
+  di[count_] = d;
+  oi[count_] = o;
+  std::copy(offd_columns_.begin(), offd_columns_.end(), hypre_ParCSRMatrixColMapOffd(A_));
+  hypre_ParCSRMatrixSetNumNonzeros(A_);
+  hypre_MatvecCommPkgCreate(A_);
+}
+
+void HypreSystem::rebuild_hierarchy(double tolerance, int max_iterations) {
+  release_solvers();
+  amg_ = make_amg_preconditioner();
+  HYPRE_BoomerAMGSetup(amg_, reinterpret_cast<HYPRE_ParCSRMatrix>(A_), reinterpret_cast<HYPRE_ParVector>(b_),
+                       reinterpret_cast<HYPRE_ParVector>(x_));
+  HYPRE_ParCSRBiCGSTABCreate(comm_, &krylov_);
+  HYPRE_ParCSRBiCGSTABSetTol(krylov_, tolerance);
+  HYPRE_ParCSRBiCGSTABSetMaxIter(krylov_, max_iterations);
+  HYPRE_ParCSRBiCGSTABSetPrecond(krylov_, HYPRE_BoomerAMGSolve, keep_hierarchy, amg_);
+}
+
+SolveReport HypreSystem::solve(double tolerance) {
+  auto A = reinterpret_cast<HYPRE_ParCSRMatrix>(A_);
+  auto b = reinterpret_cast<HYPRE_ParVector>(b_), x = reinterpret_cast<HYPRE_ParVector>(x_);
+  HYPRE_ParCSRBiCGSTABSetup(krylov_, A, b, x);
+  const HYPRE_Int status = HYPRE_ParCSRBiCGSTABSolve(krylov_, A, b, x);
+  HYPRE_Int iterations = 0;
+  double residual = 0.0;
+  HYPRE_ParCSRBiCGSTABGetNumIterations(krylov_, &iterations);
+  HYPRE_ParCSRBiCGSTABGetFinalRelativeResidualNorm(krylov_, &residual);
+  HYPRE_ClearAllErrors();
+  return {status == 0 && residual <= tolerance, static_cast<int>(iterations), residual};
+}
+
+void HypreSystem::release_solvers() {
+  if (mpi_finalised()) return;
+  if (krylov_) HYPRE_ParCSRBiCGSTABDestroy(krylov_);
+  if (amg_) HYPRE_BoomerAMGDestroy(amg_);
+  krylov_ = nullptr;
+  amg_ = nullptr;
+}
+
+}  // namespace isph
+
+#endif  // ISPH_HAVE_HYPRE
