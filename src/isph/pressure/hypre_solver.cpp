@@ -5,7 +5,6 @@
 
 #ifdef ISPH_HAVE_HYPRE
 
-
 #include <algorithm>
 #include <cstdio>
 #include <memory>
