@@ -6,9 +6,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <cstdio>
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
+#include <thread>
 
+#include "isph/core/errors.hpp"
 #include "isph/pressure/hypre_system.hpp"
 
 namespace isph {
@@ -26,6 +31,20 @@ std::string wake_pipe(pid_t rank0, int rank) {
   return "/tmp/isph-" + std::to_string(rank0) + "-rank" + std::to_string(rank);
 }
 
+// Rank 0's end of a helper's pipe, once the helper has opened the other end (within 30 s).
+int open_wake_pipe(const std::string& path) {
+  for (int tries = 0; tries < 30000; ++tries) {
+    const int fd = open(path.c_str(), O_WRONLY | O_NONBLOCK);
+    if (fd >= 0) {
+      fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+      return fd;
+    }
+    if (errno != ENXIO) break;  // ENXIO: no reader yet
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return -1;
+}
+
 Command wait_for_command(MPI_Comm comm, int wake) {
   char byte = 0;
   if (read(wake, &byte, 1) != 1) std::_Exit(1);  // rank 0 is gone
@@ -38,12 +57,16 @@ Command wait_for_command(MPI_Comm comm, int wake) {
 
 void SolverRanks::send_command(const Command& c, int rank) {
   const char byte = 1;
-  if (write(wake_[static_cast<std::size_t>(rank)], &byte, 1) != 1) std::perror("isph: pressure helper");
+  if (write(wake_[static_cast<std::size_t>(rank)], &byte, 1) != 1) {  // its pipe has no reader: it is gone
+    broken_ = true;
+    throw NumericalFailure("the helper rank " + std::to_string(rank) + " of the pressure solve has stopped");
+  }
   MPI_Send(&c, sizeof c, MPI_BYTE, rank, command_tag, comm_);
 }
 
 std::unique_ptr<SolverRanks> SolverRanks::spawn(int ranks, std::string& failure) {
   ensure_mpi();
+  std::signal(SIGPIPE, SIG_IGN);  // a helper that is gone shows as a failed write, not a killed run
   const pid_t pid = getpid();
   for (int r = 1; r < ranks; ++r) {
     unlink(wake_pipe(pid, r).c_str());
@@ -75,10 +98,16 @@ std::unique_ptr<SolverRanks> SolverRanks::spawn(int ranks, std::string& failure)
   MPI_Intercomm_merge(inter, 0, &comm);
   std::vector<int> wake(static_cast<std::size_t>(ranks), -1);
   for (int r = 1; r < ranks; ++r) {
-    wake[static_cast<std::size_t>(r)] = open(wake_pipe(pid, r).c_str(), O_WRONLY);  // the helper opens it too
+    wake[static_cast<std::size_t>(r)] = open_wake_pipe(wake_pipe(pid, r));
     unlink(wake_pipe(pid, r).c_str());
   }
-  return std::unique_ptr<SolverRanks>(new SolverRanks(inter, comm, std::move(wake)));
+  auto solver_ranks = std::unique_ptr<SolverRanks>(new SolverRanks(inter, comm, std::move(wake)));
+  if (std::find(solver_ranks->wake_.begin() + 1, solver_ranks->wake_.end(), -1) != solver_ranks->wake_.end()) {
+    solver_ranks->broken_ = true;  // started but never connected: left to end with this process
+    failure = "a helper started but did not open its pipe within 30 s";
+    return nullptr;
+  }
+  return solver_ranks;
 }
 
 SolverRanks::SolverRanks(MPI_Comm inter, MPI_Comm comm, std::vector<int> wake)
@@ -89,9 +118,13 @@ SolverRanks::SolverRanks(MPI_Comm inter, MPI_Comm comm, std::vector<int> wake)
 SolverRanks::~SolverRanks() {
   if (mpi_finalised()) return;
   for (int r = 1; r < size_; ++r) {
-    send_command(Command{}, r);
-    close(wake_[static_cast<std::size_t>(r)]);
+    try {
+      if (!broken_ && wake_[static_cast<std::size_t>(r)] >= 0) send_command(Command{}, r);
+    } catch (const NumericalFailure&) {
+    }
+    if (wake_[static_cast<std::size_t>(r)] >= 0) close(wake_[static_cast<std::size_t>(r)]);
   }
+  if (broken_) return;  // a disconnect would wait for the helper that is gone
   MPI_Comm_free(&comm_);
   MPI_Comm_disconnect(&inter_);
 }

@@ -24,7 +24,8 @@ class SolverRanks {
     double tolerance = 0.0;
   };
 
-  // Spawn ranks - 1 helpers; nullptr (and why in `failure`) where MPI cannot start them.
+  // Spawn ranks - 1 helpers; nullptr (and why in `failure`) where they cannot be started. A helper that
+  // stops during the run is a NumericalFailure at the next command sent to it.
   static std::unique_ptr<SolverRanks> spawn(int ranks, std::string& failure);
   ~SolverRanks();  // stops the helpers
   SolverRanks(const SolverRanks&) = delete;
@@ -48,6 +49,7 @@ class SolverRanks {
   MPI_Comm inter_, comm_;
   std::vector<int> wake_;  // per helper rank, the write end of its wake-up pipe
   int size_ = 1;
+  bool broken_ = false;  // a helper is gone
   std::vector<std::int32_t> rebased_;
 };
 
