@@ -65,6 +65,10 @@ void SolverRanks::send_command(const Command& c, int rank) {
 }
 
 std::unique_ptr<SolverRanks> SolverRanks::spawn(int ranks, std::string& failure) {
+  if (access(ISPH_PRESSURE_WORKER, X_OK) != 0) {  // Open MPI's spawn waits for ever on a missing program
+    failure = std::string(ISPH_PRESSURE_WORKER) + " is missing (build the target isph_pressure_worker)";
+    return nullptr;
+  }
   ensure_mpi();
   std::signal(SIGPIPE, SIG_IGN);  // a helper that is gone shows as a failed write, not a killed run
   const pid_t pid = getpid();
