@@ -1,13 +1,8 @@
 // hypre's own BiCGSTAB + BoomerAMG (isph's set-up) on the paper box's PPE matrix, on as many MPI ranks
 // as it is started with: `mpirun -np 1` against `mpirun -np 2` measures what a second core would give the
 // pressure solve. Every rank builds the same scene (two steps after release, as bench_phases does) and
-// takes its block of rows; rank 0 prints one line per resolution.
+// takes its block of rows into isph's HypreSystem, as a run does; rank 0 prints one line per resolution.
 //   usage: mpirun -np R isph_two_rank_solve [d/dx ...]     (default 18; run with OMP_NUM_THREADS=1)
-#include <HYPRE.h>
-#include <HYPRE_IJ_mv.h>
-#include <HYPRE_parcsr_ls.h>
-#include <mpi.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -58,105 +53,73 @@ Timing measure(int resolution, int rank, int ranks) {
   const auto sim = scene(resolution);
   const isph::CsrMatrix& A = sim->pressure_system().matrix();
   const auto& source = sim->pressure_source();
-  const int n = A.rows(), lo = static_cast<int>(std::int64_t{n} * rank / ranks),
-            hi = static_cast<int>(std::int64_t{n} * (rank + 1) / ranks) - 1;
+  const int n = A.rows(), first = static_cast<int>(std::int64_t{n} * rank / ranks),
+            count = static_cast<int>(std::int64_t{n} * (rank + 1) / ranks) - first;
 
   // What handing rank 1 its rows would cost in a run: rank 0 sends them (columns and values).
   Timing t;
   if (ranks > 1) {
-    const int first = A.row_start[n / ranks], count = A.non_zeros() - first;
-    std::vector<int> columns(static_cast<std::size_t>(count));
-    std::vector<double> values(static_cast<std::size_t>(count));
+    const int from = A.row_start[n / ranks], entries = A.non_zeros() - from;
+    std::vector<int> columns(static_cast<std::size_t>(entries));
+    std::vector<double> values(static_cast<std::size_t>(entries));
     MPI_Barrier(MPI_COMM_WORLD);
     const double start = MPI_Wtime();
     if (rank == 0) {
-      MPI_Send(A.column.data() + first, count, MPI_INT, 1, 0, MPI_COMM_WORLD);
-      MPI_Send(A.value.data() + first, count, MPI_DOUBLE, 1, 1, MPI_COMM_WORLD);
+      MPI_Send(A.column.data() + from, entries, MPI_INT, 1, 0, MPI_COMM_WORLD);
+      MPI_Send(A.value.data() + from, entries, MPI_DOUBLE, 1, 1, MPI_COMM_WORLD);
     } else if (rank == 1) {
-      MPI_Recv(columns.data(), count, MPI_INT, 0, 0, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      MPI_Recv(values.data(), count, MPI_DOUBLE, 0, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      MPI_Recv(columns.data(), entries, MPI_INT, 0, 0, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      MPI_Recv(values.data(), entries, MPI_DOUBLE, 0, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     }
     MPI_Barrier(MPI_COMM_WORLD);
     t.transfer = MPI_Wtime() - start;
   }
 
-  HYPRE_IJMatrix ij;
-  HYPRE_IJMatrixCreate(MPI_COMM_WORLD, lo, hi, lo, hi, &ij);
-  HYPRE_IJMatrixSetObjectType(ij, HYPRE_PARCSR);
-  HYPRE_IJMatrixInitialize(ij);
-  for (int i = lo; i <= hi; ++i) {
-    int row = i, entries = A.row_start[i + 1] - A.row_start[i];
-    HYPRE_IJMatrixSetValues(ij, 1, &entries, &row, A.column.data() + A.row_start[i], A.value.data() + A.row_start[i]);
-  }
-  HYPRE_IJMatrixAssemble(ij);
-  HYPRE_ParCSRMatrix parcsr;
-  HYPRE_IJMatrixGetObject(ij, reinterpret_cast<void**>(&parcsr));
-
-  std::vector<int> rows(static_cast<std::size_t>(hi - lo + 1));
-  for (int i = lo; i <= hi; ++i) rows[static_cast<std::size_t>(i - lo)] = i;
-  std::vector<double> zero(rows.size(), 0.0);
-  HYPRE_IJVector b, x;
-  for (HYPRE_IJVector* v : {&b, &x}) {
-    HYPRE_IJVectorCreate(MPI_COMM_WORLD, lo, hi, v);
-    HYPRE_IJVectorSetObjectType(*v, HYPRE_PARCSR);
-    HYPRE_IJVectorInitialize(*v);
-  }
-  HYPRE_IJVectorSetValues(b, static_cast<int>(rows.size()), rows.data(), source.data() + lo);
-  HYPRE_IJVectorAssemble(b);
-  HYPRE_ParVector par_b, par_x;
-  HYPRE_IJVectorGetObject(b, reinterpret_cast<void**>(&par_b));
+  // This rank's rows, their starts counted from 0 (as a helper rank holds them), in isph's own HypreSystem.
+  const std::int32_t offset = A.row_start[first];
+  std::vector<std::int32_t> row_start(static_cast<std::size_t>(count) + 1);
+  for (int i = 0; i <= count; ++i) row_start[static_cast<std::size_t>(i)] = A.row_start[first + i] - offset;
+  isph::HypreSystem system(MPI_COMM_WORLD, n, first, count);
+  system.set_rows({row_start.data(), A.column.data() + offset, A.value.data() + offset});
+  std::copy_n(source.data() + first, count, system.b());
 
   std::vector<double> setups, solves;
   for (int r = 0; r < repetitions; ++r) {
-    HYPRE_IJVectorSetValues(x, static_cast<int>(rows.size()), rows.data(), zero.data());
-    HYPRE_IJVectorAssemble(x);
-    HYPRE_IJVectorGetObject(x, reinterpret_cast<void**>(&par_x));
-    HYPRE_Solver amg = isph::make_amg_preconditioner(), krylov;
-    HYPRE_ParCSRBiCGSTABCreate(MPI_COMM_WORLD, &krylov);
-    HYPRE_ParCSRBiCGSTABSetTol(krylov, tolerance);
-    HYPRE_ParCSRBiCGSTABSetMaxIter(krylov, 1000);
-    HYPRE_ParCSRBiCGSTABSetPrecond(krylov, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, amg);
+    std::fill_n(system.x(), count, 0.0);
     MPI_Barrier(MPI_COMM_WORLD);
     double start = MPI_Wtime();
-    HYPRE_ParCSRBiCGSTABSetup(krylov, parcsr, par_b, par_x);
+    system.rebuild_hierarchy(tolerance, 1000);
     MPI_Barrier(MPI_COMM_WORLD);
     setups.push_back(MPI_Wtime() - start);
     start = MPI_Wtime();
-    HYPRE_ParCSRBiCGSTABSolve(krylov, parcsr, par_b, par_x);
+    const isph::SolveReport report = system.solve(tolerance);
     MPI_Barrier(MPI_COMM_WORLD);
     solves.push_back(MPI_Wtime() - start);
-    HYPRE_ParCSRBiCGSTABGetNumIterations(krylov, &t.iterations);
-    HYPRE_ParCSRBiCGSTABGetFinalRelativeResidualNorm(krylov, &t.residual);
-    HYPRE_ParCSRBiCGSTABDestroy(krylov);
-    HYPRE_BoomerAMGDestroy(amg);
+    t.iterations = report.iterations;
+    t.residual = report.residual;
   }
   t.setup = median(setups);
   t.solve = median(solves);
-  HYPRE_IJVectorDestroy(b);
-  HYPRE_IJVectorDestroy(x);
-  HYPRE_IJMatrixDestroy(ij);
   return t;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  HYPRE_Init();
+  isph::ensure_mpi();  // MPI and hypre, finalised at exit
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   std::vector<int> resolutions;
   for (int a = 1; a < argc; ++a) resolutions.push_back(std::atoi(argv[a]));
   if (resolutions.empty()) resolutions.push_back(18);
-  if (rank == 0) std::printf("ranks,d_over_dx,amg_setup_ms,bicgstab_ms,iterations,residual,rows_to_rank1_ms\n");
+  if (rank == 0)
+    std::printf("ranks,d_over_dx,amg_setup_ms,bicgstab_ms,iterations,residual,rows_to_rank1_ms\n");
   for (int resolution : resolutions) {
     const Timing t = measure(resolution, rank, ranks);
     if (rank == 0)
-      std::printf("%d,%d,%.2f,%.2f,%d,%.3g,%.2f\n", ranks, resolution, 1e3 * t.setup, 1e3 * t.solve, t.iterations,
-                  t.residual, 1e3 * t.transfer);
+      std::printf("%d,%d,%.2f,%.2f,%d,%.3g,%.2f\n", ranks, resolution, 1e3 * t.setup, 1e3 * t.solve,
+                  t.iterations, t.residual, 1e3 * t.transfer);
   }
-  HYPRE_Finalize();
-  MPI_Finalize();
   return 0;
 }

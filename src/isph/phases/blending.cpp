@@ -13,14 +13,10 @@ void blend_phases(const Neighbourhood& nb, const Kernel& colour_kernel, const st
     for_each_particle(nb.points.n_real, [&](std::size_t i) {
       double all = 0.0, solid = 0.0, solid_rho = 0.0, solid_mu = 0.0;
       // A row of fluid points only has c = 0 whatever its weights: the kernel is evaluated on the others.
-      if (std::all_of(nb.list.index.begin() + nb.list.begin(i), nb.list.index.begin() + nb.list.end(i),
-                      [&](std::int32_t j) { return phase[nb.points.parent[j]] == fluid_phase; })) {
-        particles.colour[i] = 0.0;
-        particles.density[i] = blend(density_blending, 0.0, 1.0, 1.0);
-        particles.viscosity[i] = blend(viscosity_blending, 0.0, 1.0, 1.0);
-        return;
-      }
-      for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
+      const bool meets_solid =
+          std::any_of(nb.list.index.begin() + nb.list.begin(i), nb.list.index.begin() + nb.list.end(i),
+                      [&](std::int32_t j) { return phase[nb.points.parent[j]] != fluid_phase; });
+      for (auto k = nb.list.begin(i); meets_solid && k < nb.list.end(i); ++k) {
         const auto j = nb.list.index[k];
         const double w = nb.W(kernel, i, j);
         const std::int32_t b = phase[nb.points.parent[j]];

@@ -26,8 +26,10 @@ class HypreBiCGSTAB final : public LinearSolver {
       std::string failure;
       ranks_ = SolverRanks::spawn(ranks, failure);
       if (!ranks_)
-        std::fprintf(stderr, "isph: numerics.ppe_ranks = %d: the helper ranks did not start (%s); the pressure "
-                     "is solved on this process alone\n", ranks, failure.c_str());
+        std::fprintf(stderr,
+                     "isph: numerics.ppe_ranks = %d: the helper ranks did not start (%s); the pressure "
+                     "is solved on this process alone\n",
+                     ranks, failure.c_str());
     }
   }
 
@@ -91,7 +93,8 @@ class HypreBiCGSTAB final : public LinearSolver {
 
 }  // namespace
 
-std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterations, int amg_reuse, int ranks) {
+std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterations, int amg_reuse,
+                                                int ranks) {
   return std::make_unique<HypreBiCGSTAB>(tolerance, max_iterations, amg_reuse, ranks);
 }
 
@@ -103,7 +106,8 @@ std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterat
 
 namespace isph {
 std::unique_ptr<LinearSolver> make_hypre_solver(double, int, int, int) {
-  throw InputError("numerics.ppe_solver = \"bicgstab-amg\": this isph was built without hypre (libhypre-dev)");
+  throw InputError(
+      "numerics.ppe_solver = \"bicgstab-amg\": this isph was built without hypre (libhypre-dev)");
 }
 }  // namespace isph
 

@@ -43,12 +43,11 @@ class EigenBiCGSTAB final : public LinearSolver {
   }
   SolveReport solve(const CsrMatrix& matrix, const Vector& b, Vector& x) override {
     copy_sorted(matrix, A_);
-    const SparseMatrix& A = A_;
-    solver_.compute(A);
+    solver_.compute(A_);
     if (solver_.info() != Eigen::Success) return {false, 0, std::numeric_limits<double>::quiet_NaN()};
     x = solver_.solveWithGuess(b, x);
     const double bnorm = b.norm();
-    const double residual = bnorm > 0.0 ? (b - A * x).norm() / bnorm : 0.0;
+    const double residual = bnorm > 0.0 ? (b - A_ * x).norm() / bnorm : 0.0;
     return {solver_.info() == Eigen::Success && x.allFinite(), static_cast<int>(solver_.iterations()), residual};
   }
 

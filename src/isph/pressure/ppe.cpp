@@ -70,7 +70,15 @@ void PressureSystem::assemble(const Neighbourhood& nb, const Correction& c, cons
   for (std::size_t i = 0; i < n; ++i) A_.row_start[i + 1] = A_.row_start[i] + row_length_[i];
   resize_for_overwrite(A_.column, static_cast<std::size_t>(A_.row_start[n]));
   resize_for_overwrite(A_.value, static_cast<std::size_t>(A_.row_start[n]));
+  // Every thread's scratch holds the longest unmerged row (its neighbours and the diagonal).
+  const auto longest = static_cast<std::size_t>(
+      max_over(n, [&](std::size_t i) { return static_cast<double>(nb.list.end(i) - nb.list.begin(i)); }) + 1.0);
   scratch_.resize(static_cast<std::size_t>(thread_count()));
+  for (RowScratch& row : scratch_)
+    if (row.column.size() < longest) {
+      row.column.resize(longest);
+      row.value.resize(longest);
+    }
 
   // Pass 2: each row staged (neighbours mapped to parents, plus the diagonal), merged, and written with the
   // diagonal first.
@@ -83,11 +91,6 @@ void PressureSystem::assemble(const Neighbourhood& nb, const Correction& c, cons
       return;
     }
     RowScratch& row = scratch_[static_cast<std::size_t>(thread_index())];
-    const auto staged = static_cast<std::size_t>(nb.list.end(i) - nb.list.begin(i)) + 1;
-    if (row.column.size() < staged) {
-      row.column.resize(staged);
-      row.value.resize(staged);
-    }
     std::int32_t m = 0;
     double diagonal = 0.0;
     for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {

@@ -94,7 +94,8 @@ std::unique_ptr<SolverRanks> SolverRanks::spawn(int ranks, std::string& failure)
     char message[MPI_MAX_ERROR_STRING];
     int length = 0;
     MPI_Error_string(status, message, &length);
-    failure = std::string(ISPH_PRESSURE_WORKER) + ": " + std::string(message, static_cast<std::size_t>(length));
+    failure =
+        std::string(ISPH_PRESSURE_WORKER) + ": " + std::string(message, static_cast<std::size_t>(length));
     for (int r = 1; r < ranks; ++r) unlink(wake_pipe(pid, r).c_str());
     return nullptr;
   }
@@ -106,7 +107,8 @@ std::unique_ptr<SolverRanks> SolverRanks::spawn(int ranks, std::string& failure)
     unlink(wake_pipe(pid, r).c_str());
   }
   auto solver_ranks = std::unique_ptr<SolverRanks>(new SolverRanks(inter, comm, std::move(wake)));
-  if (std::find(solver_ranks->wake_.begin() + 1, solver_ranks->wake_.end(), -1) != solver_ranks->wake_.end()) {
+  if (std::find(solver_ranks->wake_.begin() + 1, solver_ranks->wake_.end(), -1) !=
+      solver_ranks->wake_.end()) {
     solver_ranks->broken_ = true;  // started but never connected: left to end with this process
     failure = "a helper started but did not open its pipe within 30 s";
     return nullptr;

@@ -111,8 +111,8 @@ void Simulation::update_phases() {
   const Neighbourhood nb = neighbourhood();
   for_each_particle(points_.n_real, [&](std::size_t i) { particles_.number_density[i] = number_density(nb, i); });
   compute_correction(nb, config_.numerics.tensor_det_min, correction_);
-  blend_phases(nb, colour_kernel_, config_.bodies, config_.numerics.viscosity_blending, config_.numerics.density_blending,
-               particles_);
+  const auto& num = config_.numerics;
+  blend_phases(nb, colour_kernel_, config_.bodies, num.viscosity_blending, num.density_blending, particles_);
 }
 
 StepBounds Simulation::step_bounds() const {
