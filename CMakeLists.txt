@@ -18,6 +18,9 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(muparser REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # checkpoints (src/isph/restart/), Debian's serial HDF5
+find_package(ZLIB REQUIRED)                            # their CRC-32
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(ISPH_SANITIZE)
@@ -29,7 +32,7 @@ file(GLOB_RECURSE ISPH_SOURCES CONFIGURE_DEPENDS src/isph/*.cpp)
 add_library(isph_core STATIC ${ISPH_SOURCES})
 target_include_directories(isph_core PUBLIC src)
 target_link_libraries(isph_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus fmt::fmt OpenMP::OpenMP_CXX
-                                        PRIVATE muparser::muparser)
+                                        PRIVATE muparser::muparser PkgConfig::HDF5 ZLIB::ZLIB)
 target_compile_definitions(isph_core PUBLIC ISPH_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/tools/plot_run.py"
                                              ISPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
@@ -68,6 +71,10 @@ if(benchmark_FOUND)
   target_link_libraries(isph_bench_bodies PRIVATE isph_core benchmark::benchmark)
   set_target_properties(isph_bench_bodies PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
+# The size and the write and read times of a checkpoint (docs/performance.md).
+add_executable(isph_bench_checkpoint bench/bench_checkpoint.cpp)
+target_link_libraries(isph_bench_checkpoint PRIVATE isph_core)
+set_target_properties(isph_bench_checkpoint PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # hypre's own solve on one or two MPI ranks (tools/bench.py runs it under mpirun).
 if(TARGET MPI::MPI_CXX AND HYPRE_LIBRARY AND HYPRE_INCLUDE_DIR)
   add_executable(isph_two_rank_solve bench/bench_two_rank_solve.cpp)

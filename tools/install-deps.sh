@@ -5,6 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libtomlplusplus-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libhypre-dev libmuparser-dev
+  libhdf5-dev zlib1g-dev hdf5-tools  # checkpoints (HDF5, CRC-32); h5dump reads them
   python3-matplotlib python3-numpy
   ffmpeg  # tools/animate.py writes MP4 through it (GIF through python3-pil, which python3-matplotlib needs)
 )

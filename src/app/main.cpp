@@ -1,6 +1,7 @@
-// The isph command line: isph run CASE [--out DIR] [--set K=V]... [--threads N] | isph check CASE.
+// The isph command line: isph run CASE [--out DIR] [--set K=V]... [--threads N] | isph check CASE |
+// isph resume DIR [--set K=V]... [--threads N] [--checkpoint FILE].
 // Nothing physical lives here: it reads a case, hands it to the library and maps errors to exit codes
-// (2: bad input, 3: numerical failure).
+// (2: bad input, 3: numerical failure, 128 + N: stopped by signal N after writing a checkpoint).
 #include <fmt/format.h>
 #include <omp.h>
 #include <unistd.h>
@@ -8,9 +9,13 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "isph/cases/case_file.hpp"
 #include "isph/core/errors.hpp"
+#include "isph/core/stop_request.hpp"
+#include "isph/restart/resume.hpp"
 #include "isph/stepping/run.hpp"
 
 namespace {
@@ -44,6 +49,8 @@ void print_summary(const isph::RunSummary& s, const isph::Model& c, const std::f
   fmt::print("  wall time {:.1f} s, {:.3g} particle-steps/s, {:.1f} PPE iterations per step\n",
              s.wall_seconds, s.particle_steps_per_second, s.ppe_iterations_mean);
   fmt::print("  output in {}\n", dir.string());
+  if (s.status == "interrupted")
+    fmt::print("  stopped by signal {} after a checkpoint; continue with: isph resume {}\n", s.signal, dir.string());
 }
 
 }  // namespace
@@ -66,6 +73,14 @@ int main(int argc, char** argv) {
   check->add_option("case", case_path, "case file (TOML)")->required();
   check->add_option("--set", overrides, "override a case key")->take_all();
 
+  std::string run_dir, checkpoint;
+  auto* resume = app.add_subcommand("resume", "continue a stopped run from its latest valid checkpoint");
+  resume->add_option("dir", run_dir, "the run's output directory")->required();
+  resume->add_option("--set", overrides, "a key to set anew (numerics.end_time, numerics.max_steps, output.*)")
+      ->take_all();
+  resume->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
+  resume->add_option("--checkpoint", checkpoint, "this checkpoint file rather than the latest");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -73,20 +88,36 @@ int main(int argc, char** argv) {
   }
 
   try {
+    isph::listen_for_stop_signals();
+    if (threads > 0) omp_set_num_threads(threads);
+    isph::RunOptions options;
+    options.progress = isatty(STDERR_FILENO) != 0;
+    if (resume->parsed()) {
+      const std::optional<std::filesystem::path> chosen =
+          checkpoint.empty() ? std::nullopt : std::optional<std::filesystem::path>(checkpoint);
+      isph::ResumePoint point = isph::find_resume_point(run_dir, overrides, chosen);
+      for (const auto& r : point.refused) std::fprintf(stderr, "isph: %s; taking an earlier one\n", r.c_str());
+      std::fprintf(stderr, "isph: resuming from %s (step %lld, t = %.6g)\n", point.file.c_str(),
+                   static_cast<long long>(point.checkpoint.state.step), point.checkpoint.state.time);
+      options.directory = run_dir;
+      const isph::RunSummary s = isph::resume_case(point.model, options, std::move(point.checkpoint));
+      print_summary(s, point.model, options.directory);
+      return s.signal ? 128 + s.signal : 0;
+    }
     const isph::Model c = isph::read_case_file(case_path, overrides);
     if (check->parsed()) {
       fmt::print("{}: valid ({} bod{}, d/dx = {:g}, end_time = {:g})\n", case_path, c.bodies.size(),
                  c.bodies.size() == 1 ? "y" : "ies", c.numerics.resolution, c.numerics.end_time);
       return 0;
     }
-    if (threads > 0) omp_set_num_threads(threads);
-    isph::RunOptions options;
     options.directory =
         out_dir.empty() ? std::filesystem::path("results") / c.name : std::filesystem::path(out_dir);
-    options.progress = isatty(STDERR_FILENO) != 0;
+    std::ifstream text(case_path, std::ios::binary);
+    options.case_text.assign(std::istreambuf_iterator<char>(text), {});
+    options.overrides = overrides;
     const isph::RunSummary s = isph::run_case(c, options);
     print_summary(s, c, options.directory);
-    return 0;
+    return s.signal ? 128 + s.signal : 0;
   } catch (const isph::InputError& e) {
     std::fprintf(stderr, "isph: error: %s\n", e.what());
     return exit_input;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "isph/model/model.hpp"
@@ -29,5 +30,8 @@ std::string describe_keys();
 
 // The dotted name of every key, bodies written "bodies.N.<key>", in the order describe_keys lists them.
 std::vector<std::string> key_names();
+// Every key with the value the model holds, as the case file would write it ("numerics.cfl", "0.25"), in
+// the order of describe_keys, each body's keys as "bodies.<b>.<key>": what a checkpoint records of its case.
+std::vector<std::pair<std::string, std::string>> model_listing(const Model& c);
 
 }  // namespace isph

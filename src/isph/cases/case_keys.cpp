@@ -293,6 +293,12 @@ std::vector<KeySpec> make_keys() {
           "time between the rows of bodies.csv; 0: every step", Dimension::time),
       key("progress_interval", &O::progress_interval, "s", non_negative,
           "wall seconds between progress lines"),
+      key("checkpoints", &O::checkpoints, "", std::nullopt,
+          "write checkpoints to checkpoints/ (isph resume continues from the latest)"),
+      key("checkpoint_interval", &O::checkpoint_interval, time, non_negative,
+          "simulated time between checkpoints; 0: a quarter of numerics.end_time", Dimension::time),
+      key("checkpoint_wall_interval", &O::checkpoint_wall_interval, "s", non_negative,
+          "wall seconds between checkpoints besides; 0: none by the clock"),
   };
 }
 
@@ -370,6 +376,19 @@ std::vector<std::string> key_names() {
   std::vector<std::string> names;
   for (const KeySpec& spec : keys()) names.push_back(key_path(spec, "N"));
   return names;
+}
+
+std::vector<std::pair<std::string, std::string>> model_listing(const Model& c) {
+  std::vector<std::pair<std::string, std::string>> listing;
+  for (const KeySpec& spec : keys()) {
+    if (spec.section != "bodies") {
+      listing.emplace_back(key_path(spec, ""), spec.show(c, 0));
+      continue;
+    }
+    for (std::size_t b = 0; b < c.bodies.size(); ++b)
+      listing.emplace_back(key_path(spec, std::to_string(b)), spec.show(c, b));
+  }
+  return listing;
 }
 
 }  // namespace isph

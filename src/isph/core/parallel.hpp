@@ -53,11 +53,23 @@ double min_over(std::size_t n, F&& f) {
   return -max_over(n, [&f](std::size_t i) { return -f(i); });
 }
 
+// A sum whose rounding does not depend on scheduling: each thread sums its static block of i, and the
+// blocks' sums are added in thread order (an OpenMP reduction adds them in the order the threads finish),
+// so that a run and its resumed copy agree to the bit at the same thread count.
 template <class F>
 double sum_over(std::size_t n, F&& f) {
   double s = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : s)
-  for (std::size_t i = 0; i < n; ++i) s += f(i);
+#pragma omp parallel
+  {
+    double block = 0.0;
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = 0; i < n; ++i) block += f(i);
+#pragma omp for ordered schedule(static, 1)
+    for (int t = 0; t < omp_get_num_threads(); ++t) {
+#pragma omp ordered
+      s += block;
+    }
+  }
   return s;
 }
 

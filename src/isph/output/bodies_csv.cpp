@@ -16,7 +16,8 @@ std::string header() {
 
 }  // namespace
 
-BodiesCsv::BodiesCsv(const std::filesystem::path& path) : file_(path, "bodies", header()) {}
+BodiesCsv::BodiesCsv(const std::filesystem::path& path, std::optional<std::uintmax_t> resume_at)
+    : file_(path, "bodies", header(), resume_at) {}
 
 void BodiesCsv::write(const StepRecord& record) {
   check_body_count(record, record.bodies.size(), file_.path());

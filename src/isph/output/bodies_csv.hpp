@@ -12,14 +12,16 @@ namespace isph {
 
 class BodiesCsv {
  public:
-  // Opens (truncates) path and writes the header; std::runtime_error naming the path if it cannot be opened.
-  explicit BodiesCsv(const std::filesystem::path& path);
+  // Opens (truncates) path and writes the header, or continues it from `resume_at` bytes (CsvFile);
+  // std::runtime_error naming the path if it cannot be opened.
+  explicit BodiesCsv(const std::filesystem::path& path, std::optional<std::uintmax_t> resume_at = std::nullopt);
 
   // One row per body of the record; record.loads must hold one load per body (std::invalid_argument
   // otherwise).
   void write(const StepRecord& record);
 
   const std::filesystem::path& path() const { return file_.path(); }
+  std::uintmax_t size() const { return file_.size(); }
 
  private:
   CsvFile file_;

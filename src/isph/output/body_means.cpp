@@ -42,4 +42,30 @@ std::vector<BodySummary> BodyMeans::summary() const {
   return out;
 }
 
+std::vector<double> BodyMeans::saved() const {
+  std::vector<double> v{window_start_, weight_};
+  for (std::size_t k = 0; k < sums_.size(); ++k) {
+    const BodyMotionMeans& s = sums_[k];
+    const BodyState& b = last_[k];
+    v.insert(v.end(), {s.force.x, s.force.y, s.torque, s.velocity.x, s.velocity.y, s.omega, b.centre.x,
+                       b.centre.y, b.velocity.x, b.velocity.y, b.theta, b.omega});
+  }
+  return v;
+}
+
+BodyMeans BodyMeans::restored(const std::vector<double>& v) {
+  constexpr std::size_t per_body = 12;
+  if (v.size() < 2 || (v.size() - 2) % per_body != 0)
+    throw std::invalid_argument(fmt::format("body means: {} numbers do not make a saved state", v.size()));
+  const std::size_t bodies = (v.size() - 2) / per_body;
+  BodyMeans m(v[0], std::vector<BodyState>(bodies));
+  m.weight_ = v[1];
+  for (std::size_t k = 0; k < bodies; ++k) {
+    const double* x = v.data() + 2 + per_body * k;
+    m.sums_[k] = BodyMotionMeans{{x[0], x[1]}, x[2], {x[3], x[4]}, x[5]};
+    m.last_[k] = BodyState{{x[6], x[7]}, {x[8], x[9]}, x[10], x[11]};
+  }
+  return m;
+}
+
 }  // namespace isph

@@ -29,6 +29,11 @@ class BodyMeans {
   // the last record.
   std::vector<BodySummary> summary() const;
 
+  // The running sums as numbers, and back (a checkpoint): the window's start and weight, then per body its
+  // six sums and the six numbers of its last state. restored() throws std::invalid_argument where the
+  // count does not fit.
+  std::vector<double> saved() const;
+  static BodyMeans restored(const std::vector<double>& values);
   double window_start() const { return window_start_; }
   double window_length() const { return weight_; }  // sum of dt over the records in the window
 

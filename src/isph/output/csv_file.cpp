@@ -1,7 +1,12 @@
 #include "isph/output/csv_file.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <iterator>
 #include <stdexcept>
 
@@ -39,16 +44,53 @@ void check_body_count(const StepRecord& record, std::size_t body_count, const st
   }
 }
 
-CsvFile::CsvFile(const std::filesystem::path& path, std::string_view what, std::string_view header)
-    : path_(path), what_(what), out_(path, std::ios::out | std::ios::trunc) {
-  if (!out_)
-    throw std::runtime_error(fmt::format("cannot open {} file '{}' for writing", what_, path_.string()));
-  write(std::string(header) + '\n');
+CsvFile::CsvFile(const std::filesystem::path& path, std::string_view what, std::string_view header,
+                 std::optional<std::uintmax_t> resume_at)
+    : path_(path), what_(what) {
+  if (resume_at) {
+    std::ifstream in(path_);
+    std::string first;
+    std::getline(in, first);
+    std::error_code ec;
+    const std::uintmax_t on_disk = std::filesystem::file_size(path_, ec);
+    if (ec || on_disk < *resume_at || first != header)
+      throw std::runtime_error(fmt::format("{} file '{}' does not continue the checkpoint's run ({})", what_,
+                                           path_.string(),
+                                           ec ? ec.message()
+                                              : on_disk < *resume_at
+                                                  ? fmt::format("{} bytes, the checkpoint saw {}", on_disk,
+                                                                *resume_at)
+                                                  : "its header differs"));
+  }
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (resume_at ? 0 : O_TRUNC), 0644);
+  if (fd_ < 0)
+    throw std::runtime_error(
+        fmt::format("cannot open {} file '{}' for writing: {}", what_, path_.string(), std::strerror(errno)));
+  if (resume_at) {
+    size_ = *resume_at;
+    if (::ftruncate(fd_, static_cast<off_t>(size_)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0) {
+      ::close(fd_);
+      throw std::runtime_error(
+          fmt::format("cannot cut {} file '{}' back: {}", what_, path_.string(), std::strerror(errno)));
+    }
+  } else {
+    write(std::string(header) + '\n');
+  }
+}
+
+CsvFile::~CsvFile() {
+  if (fd_ >= 0) ::close(fd_);
 }
 
 void CsvFile::write(std::string_view lines) {
-  out_ << lines << std::flush;
-  if (!out_) throw std::runtime_error(fmt::format("cannot write to {} file '{}'", what_, path_.string()));
+  const ssize_t written = ::write(fd_, lines.data(), lines.size());
+  if (written == static_cast<ssize_t>(lines.size())) {
+    size_ += lines.size();
+    return;
+  }
+  const std::string cause = written < 0 ? std::strerror(errno) : "the disk or the file-size limit is full";
+  if (written > 0 && ::ftruncate(fd_, static_cast<off_t>(size_)) == 0) ::lseek(fd_, 0, SEEK_END);
+  throw std::runtime_error(fmt::format("cannot write to {} file '{}': {}", what_, path_.string(), cause));
 }
 
 }  // namespace isph

@@ -35,8 +35,11 @@ std::string row(const StepRecord& r, std::size_t shown) {
 
 }  // namespace
 
-HistoryCsv::HistoryCsv(const std::filesystem::path& path, std::size_t body_count, std::size_t shown)
-    : body_count_(body_count), shown_(std::min(shown, body_count)), file_(path, "history", header(shown_)) {}
+HistoryCsv::HistoryCsv(const std::filesystem::path& path, std::size_t body_count, std::size_t shown,
+                       std::optional<std::uintmax_t> resume_at)
+    : body_count_(body_count),
+      shown_(std::min(shown, body_count)),
+      file_(path, "history", header(shown_), resume_at) {}
 
 void HistoryCsv::write(const StepRecord& record) {
   check_body_count(record, body_count_, file_.path());

@@ -14,16 +14,18 @@ namespace isph {
 
 class HistoryCsv {
  public:
-  // Opens (truncates) path and writes the header for the first `shown` of body_count bodies;
-  // std::runtime_error naming the path if it cannot be opened.
+  // Opens (truncates) path and writes the header for the first `shown` of body_count bodies, or continues
+  // it from `resume_at` bytes (CsvFile); std::runtime_error naming the path if it cannot be opened.
   HistoryCsv(const std::filesystem::path& path, std::size_t body_count,
-             std::size_t shown = std::numeric_limits<std::size_t>::max());
+             std::size_t shown = std::numeric_limits<std::size_t>::max(),
+             std::optional<std::uintmax_t> resume_at = std::nullopt);
 
   // One row; record.bodies and record.loads must each hold exactly body_count entries (std::invalid_argument
   // otherwise).
   void write(const StepRecord& record);
 
   const std::filesystem::path& path() const { return file_.path(); }
+  std::uintmax_t size() const { return file_.size(); }
 
  private:
   std::size_t body_count_, shown_;

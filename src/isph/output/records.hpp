@@ -54,8 +54,10 @@ struct BodySummary {
 
 struct RunSummary {
   std::string case_name;
-  std::string status = "running";  // "completed", "failed", "running"
+  std::string status = "running";  // "completed", "failed", "interrupted", "running"
   std::string failure;             // the message, when failed
+  int signal = 0;                  // the signal that interrupted the run (SIGINT, SIGTERM); 0: none
+  std::optional<std::int64_t> resumed_from;  // the step of the checkpoint this leg of the run started from
   std::int64_t particles = 0;
   std::int64_t solid_particles = 0;
   double resolution = 0.0;

@@ -102,6 +102,8 @@ std::string summary_json(const RunSummary& s) {
   key("case", json_string(s.case_name));
   key("status", json_string(s.status));
   key("failure", s.failure.empty() ? "null" : json_string(s.failure));
+  key("signal", s.signal ? fmt::format("{}", s.signal) : "null");
+  key("resumed_from_step", s.resumed_from ? fmt::format("{}", *s.resumed_from) : "null");
   key("particles", fmt::format("{}", s.particles));
   key("solid_particles", fmt::format("{}", s.solid_particles));
   key("resolution", json_number(s.resolution));

@@ -27,6 +27,9 @@ class VtkOutlineSeries {
   std::filesystem::path write(const std::vector<std::vector<Vec2>>& outlines, double t);
 
   std::size_t snapshot_count() const { return series_.size(); }
+  // The times of the files so far, and a series continued from them (PvdSeries::resume).
+  std::vector<double> times() const { return series_.times(); }
+  void resume(const std::vector<double>& times) { series_.resume(times); }
   std::filesystem::path pvd_path() const { return series_.path(); }
 
  private:

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "isph/output/vtk_xml.hpp"
 #include "isph/particles/particle_set.hpp"
@@ -26,6 +27,9 @@ class VtkSeries {
   std::filesystem::path write(const ParticleSet& particles, double t);
 
   std::size_t snapshot_count() const { return series_.size(); }
+  // The times of the files so far, and a series continued from them (PvdSeries::resume).
+  std::vector<double> times() const { return series_.times(); }
+  void resume(const std::vector<double>& times) { series_.resume(times); }
   std::filesystem::path pvd_path() const { return series_.path(); }
 
  private:

@@ -89,8 +89,26 @@ PvdSeries::PvdSeries(const std::filesystem::path& output_dir, std::string_view n
   std::filesystem::create_directories(dir_ / "snapshots");
 }
 
+std::string PvdSeries::file_name(std::size_t k) const {
+  return fmt::format("snapshots/{}_{:05d}.{}", name_, k, extension_);
+}
+
+void PvdSeries::resume(const std::vector<double>& times) {
+  entries_.clear();
+  for (double t : times) entries_.push_back({t, file_name(entries_.size())});
+  for (std::size_t k = entries_.size(); std::filesystem::remove(dir_ / file_name(k)); ++k) {
+  }
+  write_file_atomically(path_, text());
+}
+
+std::vector<double> PvdSeries::times() const {
+  std::vector<double> t;
+  for (const Entry& e : entries_) t.push_back(e.t);
+  return t;
+}
+
 std::filesystem::path PvdSeries::write_next(const std::string& text, double t) {
-  const std::string file = fmt::format("snapshots/{}_{:05d}.{}", name_, entries_.size(), extension_);
+  const std::string file = file_name(entries_.size());
   write_file_atomically(dir_ / file, text);
   entries_.push_back({t, file});
   write_file_atomically(path_, this->text());

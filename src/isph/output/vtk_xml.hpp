@@ -49,6 +49,11 @@ class PvdSeries {
   // to list it at time t; both atomically, so that they are always complete. Returns the file's path.
   std::filesystem::path write_next(const std::string& text, double t);
 
+  // Continues a series whose first times.size() files stand (those a checkpoint saw): the .pvd is rewritten
+  // to list them, and later files of the series are removed.
+  void resume(const std::vector<double>& times);
+  std::vector<double> times() const;
+
   std::size_t size() const { return entries_.size(); }
   const std::filesystem::path& path() const { return path_; }
 
@@ -58,6 +63,7 @@ class PvdSeries {
     std::string file;  // relative to the .pvd's folder
   };
   std::string text() const;
+  std::string file_name(std::size_t k) const;  // of the k-th file, relative to the .pvd's folder
 
   std::filesystem::path dir_, path_;
   std::string name_, extension_;

@@ -17,11 +17,23 @@ struct SolveReport {
   double residual = 0.0;  // relative residual |b - A x| / |b|
 };
 
+// What a solver carries from one solve to the next besides the warm start x: for the AMG solver, the
+// matrix its hierarchy was built on and how many solves the hierarchy has served. A checkpoint keeps it, so
+// that a resumed run rebuilds the very hierarchy the uninterrupted run would still be using.
+struct SolverMemory {
+  CsrMatrix hierarchy_matrix;  // no rows: no hierarchy (the next solve builds one)
+  int solves_on_hierarchy = 0;
+  int fresh_iterations = 0;  // iterations of the first solve on it (the test of its ageing)
+};
+
 class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
   // Solve A x = b to the relative tolerance, starting from the x given (warm start).
   virtual SolveReport solve(const CsrMatrix& A, const Vector& b, Vector& x) = 0;
+  // The memory above; solvers that build everything afresh in each solve have none.
+  virtual SolverMemory memory() const { return {}; }
+  virtual void restore(const SolverMemory&) {}
 };
 
 // amg_reuse: steps one AMG hierarchy may serve; ranks: MPI ranks of the solve (both bicgstab-amg only: the

@@ -3,15 +3,21 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <numeric>
+#include <optional>
 #include <utility>
 #include <vector>
 
+#include "isph/cases/case_file.hpp"
 #include "isph/core/errors.hpp"
+#include "isph/core/stop_request.hpp"
 #include "isph/core/timer.hpp"
+#include "isph/output/atomic_file.hpp"
 #include "isph/output/bodies_csv.hpp"
 #include "isph/output/body_means.hpp"
 #include "isph/output/history_csv.hpp"
@@ -19,6 +25,7 @@
 #include "isph/output/vtk_outlines.hpp"
 #include "isph/output/vtk_snapshots.hpp"
 #include "isph/stepping/body_outlines.hpp"
+#include "isph/stepping/run_progress.hpp"
 #include "isph/stepping/simulation.hpp"
 
 namespace isph {
@@ -35,12 +42,21 @@ void CrossingTracker::observe(double t_now, double y, double vy) {
   v0 = vy;
 }
 
+std::filesystem::path checkpoint_folder(const std::filesystem::path& run_directory) {
+  return run_directory / "checkpoints";
+}
+
+std::filesystem::path checkpoint_name(std::int64_t step) { return fmt::format("checkpoint_{:010d}.h5", step); }
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr std::size_t checkpoints_kept = 2;
 
-void print_progress(const StepRecord& r, double end_time, double wall) {
-  const double eta = r.t > 0.0 ? wall * (end_time - r.t) / r.t : 0.0;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+void print_progress(const StepRecord& r, double end_time, double wall, double t_start) {
+  const double eta = r.t > t_start ? wall * (end_time - r.t) / (r.t - t_start) : 0.0;
   std::fprintf(stderr, "\r  t = %7.3f / %g  step %6lld  dt %.4f (%s)  ppe %3d it  y = %7.4f  ETA %5.0f s   ",
                r.t, end_time, static_cast<long long>(r.step), r.dt, r.dt_limit.c_str(), r.ppe_iterations,
                r.bodies.empty() ? 0.0 : r.bodies[0].centre.y, eta);
@@ -53,6 +69,11 @@ void print_phase_times(const PhaseTimes& t, double wall) {
                t.neighbours, t.operators, t.assembly, t.solve, t.output, wall);
 }
 
+PhaseTimes operator+(const PhaseTimes& a, const PhaseTimes& b) {
+  return {a.neighbours + b.neighbours, a.operators + b.operators, a.assembly + b.assembly, a.solve + b.solve,
+          a.output + b.output};
+}
+
 void draw_plots(const std::filesystem::path& dir) {
   const std::string script = ISPH_PLOT_SCRIPT;
   if (!std::filesystem::exists(script) || !std::filesystem::exists("/usr/bin/python3")) {
@@ -63,134 +84,243 @@ void draw_plots(const std::filesystem::path& dir) {
   if (std::system(command.c_str()) != 0) std::fprintf(stderr, "isph: plotting failed: %s\n", command.c_str());
 }
 
+// One leg of a run, from its initial state or from a checkpoint, with the outputs it writes.
+class RunLoop {
+ public:
+  RunLoop(const Model& c, const RunOptions& options, std::optional<Checkpoint> from)
+      : c_(c), options_(options), start_(Clock::now()), last_checkpoint_(start_) {
+    std::filesystem::create_directories(options_.directory);
+    const bool resumed = from.has_value();
+    if (resumed) {
+      progress_ = from->progress;
+      overrides_ = from->overrides;
+      summary_.resumed_from = from->state.step;
+      sim_ = std::make_unique<Simulation>(c_, std::move(from->state));
+      sim_->restore_solver(from->solver);
+    } else {
+      overrides_ = options_.overrides;
+      if (!options_.case_text.empty())
+        write_file_atomically(options_.directory / "case.toml", options_.case_text);
+      sim_ = std::make_unique<Simulation>(c_);
+    }
+    t_start_ = sim_->time();
+    summary_.case_name = c_.name;
+    summary_.particles = static_cast<std::int64_t>(sim_->particles().size());
+    for (const auto& b : sim_->bodies()) summary_.solid_particles += static_cast<std::int64_t>(b.members.size());
+    summary_.resolution = c_.numerics.resolution;
+    summary_.reynolds = c_.fluid.reynolds;
+    summary_.physical = c_.physical;
+
+    const auto at = [&](double bytes) {
+      return resumed ? std::optional<std::uintmax_t>(static_cast<std::uintmax_t>(bytes)) : std::nullopt;
+    };
+    history_.emplace(options_.directory / "history.csv", c_.bodies.size(),
+                     static_cast<std::size_t>(c_.output.history_bodies), at(progress_.history_bytes));
+    if (!c_.bodies.empty()) bodies_csv_.emplace(options_.directory / "bodies.csv", at(progress_.bodies_bytes));
+    if (c_.output.snapshot_interval > 0.0 || c_.output.snapshot_at_y >= 0.0) {
+      snapshots_.emplace(options_.directory);
+      if (!c_.bodies.empty()) outlines_.emplace(options_.directory);
+      if (resumed) {
+        snapshots_->resume(progress_.snapshot_times);
+        if (outlines_) outlines_->resume(progress_.outline_times);
+      }
+    }
+    // The means of the summary: over the last tenth of the planned run (output/body_means.hpp), its start
+    // less the snapshots' 1e-9 so that rounding in t does not move the step that ends there out of the
+    // window. A resumed run with another end time opens its window afresh, at the checkpoint at the earliest.
+    const double window_start = 0.9 * c_.numerics.end_time - 1e-9;
+    if (resumed) {
+      body_means_.emplace(BodyMeans::restored(progress_.body_means));
+      if (body_means_->window_start() != window_start) {
+        std::vector<BodyState> now;
+        for (const auto& b : sim_->bodies()) now.push_back(b.state);
+        body_means_.emplace(std::max(window_start, sim_->time()), std::move(now));
+      }
+    } else {
+      std::vector<BodyState> initial;
+      for (const auto& b : sim_->bodies()) initial.push_back(b.state);
+      body_means_.emplace(window_start, std::move(initial));
+      if (!sim_->bodies().empty()) {
+        progress_.start_centre = sim_->bodies()[0].state.centre;
+        progress_.y6.observe(0.0, progress_.start_centre.y, 0.0);
+      }
+      progress_.next_checkpoint = checkpoint_interval();
+    }
+  }
+
+  RunSummary run() {
+    try {
+      if (snapshots_ && !summary_.resumed_from) write_snapshot();
+      if (!summary_.resumed_from) progress_.next_snapshot += c_.output.snapshot_interval;
+      while (sim_->time() < c_.numerics.end_time - 1e-12 &&
+             (c_.numerics.max_steps == 0 || sim_->steps() < c_.numerics.max_steps)) {
+        step();
+        if (const int signal = stop_signal()) {
+          summary_.signal = signal;
+          checkpoint();
+          finish("interrupted");
+          return summary_;
+        }
+        if (checkpoint_due()) checkpoint();
+      }
+    } catch (const NumericalFailure& e) {
+      summary_.failure = e.what();
+      if (snapshots_) write_snapshot();
+      finish("failed");
+      throw;
+    }
+    if (c_.output.checkpoints && last_checkpoint_step_ != sim_->steps()) checkpoint();
+    finish("completed");
+    return summary_;
+  }
+
+ private:
+  double checkpoint_interval() const {
+    return c_.output.checkpoint_interval > 0.0 ? c_.output.checkpoint_interval : 0.25 * c_.numerics.end_time;
+  }
+
+  bool checkpoint_due() const {
+    if (!c_.output.checkpoints) return false;
+    const double wall = c_.output.checkpoint_wall_interval;
+    return sim_->time() >= progress_.next_checkpoint - 1e-9 || (wall > 0.0 && seconds_since(last_checkpoint_) >= wall);
+  }
+
+  void step() {
+    const StepRecord r = sim_->advance();
+    {
+      ScopedTimer timer(output_time_.output);
+      history_->write(r);
+      if (bodies_csv_ && r.t >= progress_.next_bodies_row - 1e-9) {
+        bodies_csv_->write(r);
+        while (progress_.next_bodies_row <= r.t + 1e-9 && c_.output.bodies_interval > 0.0)
+          progress_.next_bodies_row += c_.output.bodies_interval;
+      }
+    }
+    body_means_->add(r);
+    progress_.ppe_iterations += r.ppe_iterations;
+    if (!r.bodies.empty()) {
+      const BodyState& b = r.bodies[0];
+      progress_.y6.observe(r.t, b.centre.y, b.velocity.y);
+      if (b.centre.y <= 1.0) progress_.lateral_open = false;
+      if (progress_.lateral_open)
+        progress_.max_lateral_drift = std::max(progress_.max_lateral_drift,
+                                               std::abs(c_.domain.separation(b.centre, progress_.start_centre).x));
+      progress_.driving += sim_->driving_force(0);
+      if (snapshots_ && c_.output.snapshot_at_y >= 0.0 && !progress_.height_snapshot_done &&
+          b.centre.y <= c_.output.snapshot_at_y) {
+        write_snapshot();
+        progress_.height_snapshot_done = true;
+      }
+    }
+    if (snapshots_ && c_.output.snapshot_interval > 0.0 && sim_->time() >= progress_.next_snapshot - 1e-9) {
+      write_snapshot();
+      while (progress_.next_snapshot <= sim_->time() + 1e-9) progress_.next_snapshot += c_.output.snapshot_interval;
+    }
+    if (options_.progress && seconds_since(last_progress_) > c_.output.progress_interval) {
+      print_progress(r, c_.numerics.end_time, seconds_since(start_), t_start_);
+      last_progress_ = Clock::now();
+    }
+  }
+
+  void write_snapshot() {
+    if (sim_->time() == progress_.last_snapshot) return;  // a failure right after a snapshot adds none
+    progress_.last_snapshot = sim_->time();
+    ScopedTimer timer(output_time_.output);
+    // Snapshots show the pressure with its mean removed; the run keeps its own (the solver's warm start),
+    // so that writing output never changes the solution.
+    auto& p = sim_->particles().pressure;
+    kept_pressure_.assign(p.begin(), p.end());
+    const double mean = std::accumulate(p.begin(), p.end(), 0.0) / static_cast<double>(p.size());
+    for (double& v : p) v -= mean;
+    snapshots_->write(sim_->particles(), sim_->time());
+    p.swap(kept_pressure_);
+    if (outlines_) outlines_->write(body_outlines(*sim_), sim_->time());
+  }
+
+  // The state after this step, with the loop's own (restart/checkpoint_file.hpp); the older ones beyond
+  // the last two are removed once it stands.
+  void checkpoint() {
+    ScopedTimer timer(output_time_.output);
+    const auto folder = checkpoint_folder(options_.directory);
+    std::filesystem::create_directories(folder);
+    Checkpoint k;
+    k.case_name = c_.name;
+    k.case_listing = model_listing(c_);
+    k.overrides = overrides_;
+    k.state = sim_->state();
+    k.solver = sim_->solver_memory();
+    k.progress = progress_;
+    k.progress.body_means = body_means_->saved();
+    k.progress.history_bytes = static_cast<double>(history_->size());
+    k.progress.bodies_bytes = bodies_csv_ ? static_cast<double>(bodies_csv_->size()) : 0.0;
+    if (snapshots_) k.progress.snapshot_times = snapshots_->times();
+    if (outlines_) k.progress.outline_times = outlines_->times();
+    k.progress.wall_seconds = progress_.wall_seconds + seconds_since(start_);
+    k.progress.times = progress_.times + sim_->times() + output_time_;
+    write_checkpoint(folder / checkpoint_name(sim_->steps()), k);
+    last_checkpoint_ = Clock::now();
+    last_checkpoint_step_ = sim_->steps();
+    while (sim_->time() >= progress_.next_checkpoint - 1e-9) progress_.next_checkpoint += checkpoint_interval();
+
+    std::vector<std::filesystem::path> kept;
+    for (const auto& entry : std::filesystem::directory_iterator(folder))
+      if (entry.path().extension() == ".h5") kept.push_back(entry.path());
+    std::sort(kept.rbegin(), kept.rend());  // newest first: the names sort by step
+    for (std::size_t k = checkpoints_kept; k < kept.size(); ++k) std::filesystem::remove(kept[k]);
+  }
+
+  void finish(const std::string& status) {
+    summary_.status = status;
+    summary_.steps = sim_->steps();
+    summary_.end_time = sim_->time();
+    summary_.t_at_y6 = progress_.y6.t;
+    summary_.uy_at_y6 = progress_.y6.v;
+    summary_.max_lateral_drift = progress_.max_lateral_drift;
+    summary_.wall_seconds = progress_.wall_seconds + seconds_since(start_);
+    summary_.particle_steps_per_second =
+        summary_.wall_seconds > 0.0
+            ? static_cast<double>(summary_.particles * summary_.steps) / summary_.wall_seconds
+            : 0.0;
+    const double steps = static_cast<double>(summary_.steps);
+    summary_.ppe_iterations_mean = summary_.steps > 0 ? progress_.ppe_iterations / steps : 0.0;
+    summary_.driving_force_mean = summary_.steps > 0 ? progress_.driving / steps : 0.0;
+    summary_.bodies = body_means_->summary();
+    for (std::size_t b = 0; b < summary_.bodies.size(); ++b)
+      summary_.bodies[b].body_force = sim_->body_force_load(b).force;
+    summary_.times = progress_.times + sim_->times();
+    summary_.times.output += output_time_.output;
+    write_summary_json(options_.directory / "summary.json", summary_);
+    if (options_.progress) std::fputc('\n', stderr);
+    print_phase_times(summary_.times, summary_.wall_seconds);
+    if (c_.output.plots) draw_plots(options_.directory);
+  }
+
+  const Model& c_;
+  const RunOptions& options_;
+  Clock::time_point start_, last_checkpoint_, last_progress_ = Clock::now();
+  std::unique_ptr<Simulation> sim_;
+  std::vector<std::string> overrides_;
+  RunSummary summary_;
+  RunProgress progress_;
+  double t_start_ = 0.0;
+  std::int64_t last_checkpoint_step_ = -1;
+  std::optional<HistoryCsv> history_;
+  std::optional<BodiesCsv> bodies_csv_;
+  std::optional<BodyMeans> body_means_;
+  std::optional<VtkSeries> snapshots_;
+  std::optional<VtkOutlineSeries> outlines_;
+  PhaseTimes output_time_;
+  std::vector<double> kept_pressure_;
+};
+
 }  // namespace
 
 RunSummary run_case(const Model& c, const RunOptions& options) {
-  const auto start = Clock::now();
-  std::filesystem::create_directories(options.directory);
-  Simulation sim(c);
-  RunSummary summary;
-  summary.case_name = c.name;
-  summary.particles = static_cast<std::int64_t>(sim.particles().size());
-  for (const auto& b : sim.bodies()) summary.solid_particles += static_cast<std::int64_t>(b.members.size());
-  summary.resolution = c.numerics.resolution;
-  summary.reynolds = c.fluid.reynolds;
-  summary.physical = c.physical;
+  return RunLoop(c, options, std::nullopt).run();
+}
 
-  HistoryCsv history(options.directory / "history.csv", c.bodies.size(),
-                     static_cast<std::size_t>(c.output.history_bodies));
-  std::optional<BodiesCsv> bodies_csv;
-  if (!c.bodies.empty()) bodies_csv.emplace(options.directory / "bodies.csv");
-  std::vector<BodyState> initial_bodies;
-  for (const auto& b : sim.bodies()) initial_bodies.push_back(b.state);
-  // The means of the summary: over the last tenth of the planned run (output/body_means.hpp), its start less
-  // the snapshots' 1e-9 so that rounding in t does not move the step that ends there out of the window.
-  BodyMeans body_means(0.9 * c.numerics.end_time - 1e-9, std::move(initial_bodies));
-  std::optional<VtkSeries> snapshots;
-  std::optional<VtkOutlineSeries> outlines;
-  PhaseTimes output_time;
-  if (c.output.snapshot_interval > 0.0 || c.output.snapshot_at_y >= 0.0) {
-    snapshots.emplace(options.directory);
-    if (!c.bodies.empty()) outlines.emplace(options.directory);
-  }
-  double next_snapshot = 0.0, next_bodies_row = 0.0;
-  CrossingTracker y6;
-  const Vec2 start_centre = sim.bodies().empty() ? Vec2{} : sim.bodies()[0].state.centre;
-  if (!sim.bodies().empty()) y6.observe(0.0, start_centre.y, 0.0);
-  bool lateral_open = true, height_snapshot_done = false;
-  double ppe_iterations = 0.0, driving = 0.0;
-  auto last_progress = Clock::now();
-
-  double last_snapshot = -1.0;
-  std::vector<double> kept_pressure;
-  auto write_snapshot = [&] {
-    if (sim.time() == last_snapshot) return;  // a failure right after a snapshot adds none
-    last_snapshot = sim.time();
-    ScopedTimer timer(output_time.output);
-    // Snapshots show the pressure with its mean removed; the run keeps its own (the solver's warm start),
-    // so that writing output never changes the solution.
-    auto& p = sim.particles().pressure;
-    kept_pressure.assign(p.begin(), p.end());
-    const double mean = std::accumulate(p.begin(), p.end(), 0.0) / static_cast<double>(p.size());
-    for (double& v : p) v -= mean;
-    snapshots->write(sim.particles(), sim.time());
-    p.swap(kept_pressure);
-    if (outlines) outlines->write(body_outlines(sim), sim.time());
-  };
-  auto finish = [&](const std::string& status) {
-    summary.status = status;
-    summary.steps = sim.steps();
-    summary.end_time = sim.time();
-    summary.t_at_y6 = y6.t;
-    summary.uy_at_y6 = y6.v;
-    summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    summary.particle_steps_per_second =
-        summary.wall_seconds > 0.0
-            ? static_cast<double>(summary.particles * summary.steps) / summary.wall_seconds
-            : 0.0;
-    summary.ppe_iterations_mean =
-        summary.steps > 0 ? ppe_iterations / static_cast<double>(summary.steps) : 0.0;
-    summary.driving_force_mean = summary.steps > 0 ? driving / static_cast<double>(summary.steps) : 0.0;
-    summary.bodies = body_means.summary();
-    for (std::size_t b = 0; b < summary.bodies.size(); ++b)
-      summary.bodies[b].body_force = sim.body_force_load(b).force;
-    summary.times = sim.times();
-    summary.times.output = output_time.output;
-    write_summary_json(options.directory / "summary.json", summary);
-    if (options.progress) std::fputc('\n', stderr);
-    print_phase_times(summary.times, summary.wall_seconds);
-    if (c.output.plots) draw_plots(options.directory);
-  };
-
-  try {
-    if (snapshots) write_snapshot();
-    next_snapshot += c.output.snapshot_interval;
-    while (sim.time() < c.numerics.end_time - 1e-12 &&
-           (c.numerics.max_steps == 0 || sim.steps() < c.numerics.max_steps)) {
-      const StepRecord r = sim.advance();
-      {
-        ScopedTimer timer(output_time.output);
-        history.write(r);
-        if (bodies_csv && r.t >= next_bodies_row - 1e-9) {
-          bodies_csv->write(r);
-          while (next_bodies_row <= r.t + 1e-9 && c.output.bodies_interval > 0.0)
-            next_bodies_row += c.output.bodies_interval;
-        }
-      }
-      body_means.add(r);
-      ppe_iterations += r.ppe_iterations;
-      if (!r.bodies.empty()) {
-        const BodyState& b = r.bodies[0];
-        y6.observe(r.t, b.centre.y, b.velocity.y);
-        if (b.centre.y <= 1.0) lateral_open = false;
-        if (lateral_open)
-          summary.max_lateral_drift =
-              std::max(summary.max_lateral_drift, std::abs(c.domain.separation(b.centre, start_centre).x));
-        driving += sim.driving_force(0);
-        if (snapshots && c.output.snapshot_at_y >= 0.0 && !height_snapshot_done &&
-            b.centre.y <= c.output.snapshot_at_y) {
-          write_snapshot();
-          height_snapshot_done = true;
-        }
-      }
-      if (snapshots && c.output.snapshot_interval > 0.0 && sim.time() >= next_snapshot - 1e-9) {
-        write_snapshot();
-        while (next_snapshot <= sim.time() + 1e-9) next_snapshot += c.output.snapshot_interval;
-      }
-      if (options.progress &&
-          Clock::now() - last_progress > std::chrono::duration<double>(c.output.progress_interval)) {
-        print_progress(r, c.numerics.end_time, std::chrono::duration<double>(Clock::now() - start).count());
-        last_progress = Clock::now();
-      }
-    }
-  } catch (const NumericalFailure& e) {
-    summary.failure = e.what();
-    if (snapshots) write_snapshot();
-    finish("failed");
-    throw;
-  }
-  finish("completed");
-  return summary;
+RunSummary resume_case(const Model& c, const RunOptions& options, Checkpoint from) {
+  return RunLoop(c, options, std::move(from)).run();
 }
 
 }  // namespace isph

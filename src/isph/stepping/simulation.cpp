@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "isph/core/errors.hpp"
@@ -35,7 +36,12 @@ void permute(std::vector<T>& field, const std::vector<std::int32_t>& order, std:
 
 }  // namespace
 
-Simulation::Simulation(Model model)
+Simulation::Simulation(Model model) : Simulation(std::move(model), std::nullopt) {}
+
+Simulation::Simulation(Model model, State state)
+    : Simulation(std::move(model), std::optional<State>(std::move(state))) {}
+
+Simulation::Simulation(Model model, std::optional<State> resumed)
     : model_(std::move(model)),
       walls_(std::make_unique<MirrorBox>(model_.domain)),
       solver_(make_linear_solver(model_.numerics.ppe_solver, model_.numerics.ppe_tolerance,
@@ -49,25 +55,38 @@ Simulation::Simulation(Model model)
   if (colour_kernel_.support() > kernel_.support() + 1e-12)
     throw InputError("numerics.colour_kernel: its support must not exceed that of numerics.kernel");
   auto& particles = state_.particles;
-  particles = make_layout(model_);
+  if (resumed) {
+    if (resumed->bodies.size() != model_.bodies.size())
+      throw InputError(fmt::format("the state holds {} bodies, the case {}", resumed->bodies.size(),
+                                   model_.bodies.size()));
+    state_ = std::move(*resumed);
+  } else {
+    particles = make_layout(model_);
+    state_.bodies.resize(model_.bodies.size());
+  }
   const std::size_t n = particles.size();
-  state_.bodies.resize(model_.bodies.size());
   motions_.resize(state_.bodies.size());
   collect_members(particles, state_.bodies);
   for (std::size_t b = 0; b < state_.bodies.size(); ++b) {
     auto& body = state_.bodies[b];
     if (body.members.empty())
       throw InputError(fmt::format("bodies.{}: the body holds no particle at this resolution", b));
-    set_reference_shape(body, particles, model_.bodies[b].center, model_.domain, model_.bodies[b].angle);
+    if (!resumed)
+      set_reference_shape(body, particles, model_.bodies[b].center, model_.domain, model_.bodies[b].angle);
     held_.emplace_back(model_.bodies[b], b, model_.physical);
     shapes_.push_back(shape_of(model_.bodies[b], b));
   }
   loads_.resize(state_.bodies.size());
-  if (!model_.initial.at_rest()) set_initial_velocity();
-  set_initial_body_motion();
-  // Pin the pressure at t = 0 near the top centre; the body only descends (notes §8).
-  state_.pinned_id = particles.id[nearest(particles, {0.5 * model_.domain.width, model_.domain.height})];
-  pinned_ = state_.pinned_id;
+  if (!resumed) {
+    if (!model_.initial.at_rest()) set_initial_velocity();
+    set_initial_body_motion();
+    // Pin the pressure at t = 0 near the top centre; the body only descends (notes §8).
+    state_.pinned_id = particles.id[nearest(particles, {0.5 * model_.domain.width, model_.domain.height})];
+  }
+  const auto pinned = std::find(particles.id.begin(), particles.id.end(), state_.pinned_id);
+  if (pinned == particles.id.end())
+    throw InputError(fmt::format("the state has no particle {} (the pressure reference)", state_.pinned_id));
+  pinned_ = static_cast<std::int32_t>(pinned - particles.id.begin());
 
   const double s = kernel_.support();
   lattice_psi_ = lattice_number_density(kernel_, model_.dx());

@@ -5,6 +5,7 @@
 // one process are independent.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "isph/bodies/rigid_body.hpp"
@@ -29,6 +30,9 @@ namespace isph {
 class Simulation {
  public:
   explicit Simulation(Model model);
+  // Continues from a state (a checkpoint's): the case's layout is not built again. InputError where the
+  // state does not fit the case (the number of bodies, a body without particles, no pressure reference).
+  Simulation(Model model, State state);
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
@@ -73,11 +77,16 @@ class Simulation {
   // The closest outlines where the bodies stand now, as the contact sees them: the overlap check.
   ClosestApproach closest_approach();
 
+  // What the pressure solver carries to the next step (a checkpoint keeps it), and its restoration.
+  SolverMemory solver_memory() const { return solver_->memory(); }
+  void restore_solver(const SolverMemory& m) { solver_->restore(m); }
+
   const PressureSystem& pressure_system() const { return ppe_; }
   const Vector& pressure_source() const { return rhs_; }
   std::size_t neighbour_pairs() const { return neighbours_.pairs(); }
 
  private:
+  Simulation(Model model, std::optional<State> resumed);
   // eta^2 of Eq. (20), notes §4: 0.01 h^2 by default.
   double laplacian_eta2() const { return model_.numerics.laplacian_eta2 * model_.h() * model_.h(); }
   void set_initial_velocity();

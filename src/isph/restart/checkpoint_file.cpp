@@ -1,0 +1,443 @@
+#include "isph/restart/checkpoint_file.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <hdf5.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <type_traits>
+
+#include "isph/core/errors.hpp"
+
+namespace isph {
+
+namespace {
+
+constexpr std::size_t user_block = 512;
+constexpr std::string_view magic = "isph checkpoint";
+
+// One HDF5 identifier, closed by its own close function when it goes out of scope.
+class Handle {
+ public:
+  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  ~Handle() {
+    if (id_ >= 0) close_(id_);
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  operator hid_t() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+// HDF5 prints its error stack on every failed call unless told not to; isph reports its own messages.
+void quiet_hdf5() {
+  static const bool quiet = [] {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+  }();
+  (void)quiet;
+}
+
+template <class T>
+hid_t memory_type() {
+  if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
+  if constexpr (std::is_same_v<T, std::int32_t>) return H5T_NATIVE_INT32;
+  if constexpr (std::is_same_v<T, std::int64_t>) return H5T_NATIVE_INT64;
+}
+
+std::uint32_t crc_of(const char* data, std::size_t size) {
+  return static_cast<std::uint32_t>(crc32_z(0L, reinterpret_cast<const Bytef*>(data), size));
+}
+
+std::string header_text(std::uintmax_t bytes, std::uint32_t crc) {
+  std::string h = fmt::format("{}\nformat {}\nbytes {}\ncrc32 {:08x}\n", magic, checkpoint_format, bytes, crc);
+  h.resize(user_block, '\0');
+  return h;
+}
+
+// ---- writing
+
+class Writer {
+ public:
+  explicit Writer(const std::filesystem::path& path) : path_(path) {}
+
+  template <class T>
+  void array(hid_t where, const char* name, const T* data, std::size_t rows, std::size_t columns = 1) {
+    const hsize_t dims[2] = {rows, columns};
+    Handle space(H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr), H5Sclose);
+    Handle set(H5Dcreate2(where, name, memory_type<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+               H5Dclose);
+    check(set.valid() && H5Dwrite(set, memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0, name);
+  }
+  template <class T>
+  void array(hid_t where, const char* name, const std::vector<T>& v) {
+    array(where, name, v.data(), v.size());
+  }
+  void array(hid_t where, const char* name, const std::vector<Vec2>& v) {
+    static_assert(sizeof(Vec2) == 2 * sizeof(double), "Vec2 is two doubles");
+    array(where, name, reinterpret_cast<const double*>(v.data()), v.size(), 2);
+  }
+  void strings(hid_t where, const char* name, const std::vector<std::string>& v) {
+    std::vector<const char*> pointers;
+    for (const auto& s : v) pointers.push_back(s.c_str());
+    const hsize_t dims[1] = {v.size()};
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type, H5T_VARIABLE);
+    H5Tset_cset(type, H5T_CSET_UTF8);
+    Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
+    Handle set(H5Dcreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+    check(set.valid() && (v.empty() || H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()) >= 0),
+          name);
+  }
+  template <class T>
+  void attribute(hid_t where, const char* name, T value) {
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+    Handle a(H5Acreate2(where, name, memory_type<T>(), space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    check(a.valid() && H5Awrite(a, memory_type<T>(), &value) >= 0, name);
+  }
+  void attribute(hid_t where, const char* name, const std::string& value) {
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type, std::max<std::size_t>(value.size(), 1));
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+    Handle a(H5Acreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    std::string padded = value;
+    padded.resize(std::max<std::size_t>(value.size(), 1), '\0');
+    check(a.valid() && H5Awrite(a, type, padded.data()) >= 0, name);
+  }
+  hid_t group(hid_t where, const char* name) {
+    groups_.emplace_back(H5Gcreate2(where, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    check(groups_.back() >= 0, name);
+    return groups_.back();
+  }
+  ~Writer() {
+    for (hid_t g : groups_)
+      if (g >= 0) H5Gclose(g);
+  }
+  void check(bool ok, const char* what) const {
+    if (!ok) throw std::runtime_error(fmt::format("cannot write checkpoint '{}' ({})", path_.string(), what));
+  }
+
+ private:
+  std::filesystem::path path_;
+  std::vector<hid_t> groups_;
+};
+
+// Fills the user block: the file's length and the CRC-32 of what follows it; then syncs the file.
+void seal(const std::filesystem::path& path) {
+  auto fail = [&](const char* what) {
+    throw std::runtime_error(
+        fmt::format("cannot write checkpoint '{}' ({}: {})", path.string(), what, std::strerror(errno)));
+  };
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+    if (!in.eof() && in.fail()) fail("reading it back");
+  }
+  if (bytes.size() < user_block) fail("too short");
+  const std::string header =
+      header_text(bytes.size(), crc_of(bytes.data() + user_block, bytes.size() - user_block));
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) fail("opening");
+  const bool ok = ::pwrite(fd, header.data(), header.size(), 0) == static_cast<ssize_t>(header.size()) &&
+                  ::fsync(fd) == 0;
+  ::close(fd);
+  if (!ok) fail("sealing");
+}
+
+void sync_directory(const std::filesystem::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+// ---- reading
+
+class Reader {
+ public:
+  explicit Reader(const std::filesystem::path& path) : path_(path) {}
+
+  [[noreturn]] void refuse(const std::string& why) const {
+    throw InputError(fmt::format("checkpoint '{}' refused: {}", path_.string(), why));
+  }
+  bool has(hid_t where, const char* name) const { return H5Lexists(where, name, H5P_DEFAULT) > 0; }
+
+  // A 1-D array (or n x columns) of a numeric type; refused unless it is there with that shape.
+  template <class T>
+  std::vector<T> array(hid_t where, const char* name, std::size_t columns = 1) const {
+    if (!has(where, name)) refuse(fmt::format("it has no '{}'", name));
+    Handle set(H5Dopen2(where, name, H5P_DEFAULT), H5Dclose);
+    Handle space(H5Dget_space(set), H5Sclose);
+    Handle type(H5Dget_type(set), H5Tclose);
+    hsize_t dims[2] = {0, 0};
+    const int rank = H5Sget_simple_extent_ndims(space);
+    const bool shaped = rank == (columns == 1 ? 1 : 2) && H5Sget_simple_extent_dims(space, dims, nullptr) == rank &&
+                        (columns == 1 || dims[1] == columns);
+    const H5T_class_t kind = H5Tget_class(type);
+    if (!set.valid() || !shaped || (kind != H5T_FLOAT && kind != H5T_INTEGER))
+      refuse(fmt::format("'{}' is not a numeric array of {} column(s)", name, columns));
+    std::vector<T> v(static_cast<std::size_t>(dims[0]) * columns);
+    if (!v.empty() && H5Dread(set, memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+      refuse(fmt::format("'{}' cannot be read", name));
+    return v;
+  }
+  std::vector<Vec2> vectors(hid_t where, const char* name) const {
+    const std::vector<double> xy = array<double>(where, name, 2);
+    std::vector<Vec2> v(xy.size() / 2);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = {xy[2 * i], xy[2 * i + 1]};
+    return v;
+  }
+  std::vector<std::string> strings(hid_t where, const char* name) const {
+    if (!has(where, name)) refuse(fmt::format("it has no '{}'", name));
+    Handle set(H5Dopen2(where, name, H5P_DEFAULT), H5Dclose);
+    Handle space(H5Dget_space(set), H5Sclose);
+    Handle stored(H5Dget_type(set), H5Tclose);
+    hsize_t dims[1] = {0};
+    if (!set.valid() || H5Sget_simple_extent_ndims(space) != 1 || H5Tget_class(stored) != H5T_STRING ||
+        H5Tis_variable_str(stored) <= 0)
+      refuse(fmt::format("'{}' is not a list of strings", name));
+    H5Sget_simple_extent_dims(space, dims, nullptr);
+    std::vector<char*> pointers(dims[0], nullptr);
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type, H5T_VARIABLE);
+    H5Tset_cset(type, H5T_CSET_UTF8);
+    if (!pointers.empty() && H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()) < 0)
+      refuse(fmt::format("'{}' cannot be read", name));
+    std::vector<std::string> v;
+    for (char* p : pointers) v.emplace_back(p ? p : "");
+    if (!pointers.empty()) H5Dvlen_reclaim(type, space, H5P_DEFAULT, pointers.data());
+    return v;
+  }
+  template <class T>
+  T attribute(hid_t where, const char* name) const {
+    if (H5Aexists(where, name) <= 0) refuse(fmt::format("it has no attribute '{}'", name));
+    Handle a(H5Aopen(where, name, H5P_DEFAULT), H5Aclose);
+    Handle space(H5Aget_space(a), H5Sclose);
+    Handle type(H5Aget_type(a), H5Tclose);
+    T value{};
+    const H5T_class_t kind = H5Tget_class(type);
+    if (!a.valid() || H5Sget_simple_extent_npoints(space) != 1 || (kind != H5T_FLOAT && kind != H5T_INTEGER) ||
+        H5Aread(a, memory_type<T>(), &value) < 0)
+      refuse(fmt::format("attribute '{}' is not a number", name));
+    return value;
+  }
+  std::string text_attribute(hid_t where, const char* name) const {
+    if (H5Aexists(where, name) <= 0) refuse(fmt::format("it has no attribute '{}'", name));
+    Handle a(H5Aopen(where, name, H5P_DEFAULT), H5Aclose);
+    Handle space(H5Aget_space(a), H5Sclose);
+    Handle type(H5Aget_type(a), H5Tclose);
+    if (!a.valid() || H5Tget_class(type) != H5T_STRING || H5Tis_variable_str(type) != 0 ||
+        H5Sget_simple_extent_npoints(space) != 1)
+      refuse(fmt::format("attribute '{}' is not a text", name));
+    std::string value(H5Tget_size(type), '\0');
+    if (H5Aread(a, type, value.data()) < 0) refuse(fmt::format("attribute '{}' cannot be read", name));
+    value.resize(std::strlen(value.c_str()));
+    return value;
+  }
+  hid_t group(hid_t where, const char* name) {
+    if (!has(where, name)) refuse(fmt::format("it has no group '{}'", name));
+    groups_.emplace_back(H5Gopen2(where, name, H5P_DEFAULT));
+    if (groups_.back() < 0) refuse(fmt::format("'{}' is not a group", name));
+    return groups_.back();
+  }
+  ~Reader() {
+    for (hid_t g : groups_)
+      if (g >= 0) H5Gclose(g);
+  }
+
+ private:
+  std::filesystem::path path_;
+  std::vector<hid_t> groups_;
+};
+
+// The user block's lines, checked against the file: refused unless it is complete and undamaged.
+void check_seal(const std::filesystem::path& path, const Reader& r) {
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) r.refuse("it cannot be opened");
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  if (bytes.size() < magic.size() || bytes.compare(0, magic.size(), magic) != 0)
+    r.refuse("it is not an isph checkpoint");
+  int format = 0;
+  unsigned long long length = 0;
+  unsigned crc = 0;
+  const std::string header(bytes.data(), std::min(bytes.size(), user_block));
+  if (std::sscanf(header.c_str() + magic.size(), "\nformat %d\nbytes %llu\ncrc32 %x\n", &format, &length, &crc) !=
+      3)
+    r.refuse("its header is damaged");
+  if (format != checkpoint_format)
+    r.refuse(fmt::format("it has format version {}, this isph reads version {}", format, checkpoint_format));
+  if (bytes.size() < length)
+    r.refuse(fmt::format("it is truncated: {} bytes of {}", bytes.size(), length));
+  if (bytes.size() != length || length < user_block)
+    r.refuse(fmt::format("it is {} bytes long, its header says {}", bytes.size(), length));
+  if (crc_of(bytes.data() + user_block, bytes.size() - user_block) != crc)
+    r.refuse("it is corrupt: its CRC-32 checksum does not match its contents");
+}
+
+// Every value of RunProgress as an array of doubles, and back.
+std::vector<double> values_of(double v) { return {v}; }
+std::vector<double> values_of(bool v) { return {v ? 1.0 : 0.0}; }
+std::vector<double> values_of(Vec2 v) { return {v.x, v.y}; }
+std::vector<double> values_of(const std::optional<double>& v) { return v ? std::vector<double>{*v} : std::vector<double>{}; }
+std::vector<double> values_of(const std::vector<double>& v) { return v; }
+
+bool assign(double& v, const std::vector<double>& x) { return x.size() == 1 && (v = x[0], true); }
+bool assign(bool& v, const std::vector<double>& x) { return x.size() == 1 && (v = x[0] != 0.0, true); }
+bool assign(Vec2& v, const std::vector<double>& x) { return x.size() == 2 && (v = {x[0], x[1]}, true); }
+bool assign(std::optional<double>& v, const std::vector<double>& x) {
+  if (x.size() > 1) return false;
+  v = x.empty() ? std::nullopt : std::optional<double>(x[0]);
+  return true;
+}
+bool assign(std::vector<double>& v, const std::vector<double>& x) { return v = x, true; }
+
+// The pressure solver's memory must be a matrix of as many rows as particles (or none) that the solver
+// can take as it stands.
+bool fits(const CsrMatrix& m, std::size_t particles) {
+  if (m.row_start.empty()) return m.column.empty() && m.value.empty();
+  if (m.row_start.size() != particles + 1 || m.row_start.front() != 0) return false;
+  for (std::size_t i = 1; i < m.row_start.size(); ++i)
+    if (m.row_start[i] < m.row_start[i - 1]) return false;
+  if (static_cast<std::size_t>(m.row_start.back()) != m.column.size() || m.column.size() != m.value.size())
+    return false;
+  for (auto c : m.column)
+    if (c < 0 || static_cast<std::size_t>(c) >= particles) return false;
+  return true;
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
+  quiet_hdf5();
+  std::filesystem::path tmp = path;
+  tmp += ".tmp";
+  {
+    Handle properties(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+    H5Pset_userblock(properties, user_block);
+    Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, properties, H5P_DEFAULT), H5Fclose);
+    Writer w(tmp);
+    w.check(file.valid(), "creating it");
+    w.attribute(file, "format", std::int32_t{checkpoint_format});
+    w.attribute(file, "case_name", c.case_name);
+    w.attribute(file, "time", c.state.time);
+    w.attribute(file, "step", std::int64_t{c.state.step});
+    w.attribute(file, "pinned_id", std::int32_t{c.state.pinned_id});
+
+    const hid_t case_group = w.group(file, "case");
+    std::vector<std::string> keys, values;
+    for (const auto& [k, v] : c.case_listing) {
+      keys.push_back(k);
+      values.push_back(v);
+    }
+    w.strings(case_group, "keys", keys);
+    w.strings(case_group, "values", values);
+    w.strings(case_group, "overrides", c.overrides);
+
+    const hid_t particles = w.group(file, "particles");
+    c.state.particles.for_each_field(
+        [&](std::string_view name, const auto& field, bool) { w.array(particles, std::string(name).c_str(), field); });
+
+    const hid_t bodies = w.group(file, "bodies");
+    std::vector<double> rows;
+    for (const auto& b : c.state.bodies)
+      rows.insert(rows.end(), {b.state.centre.x, b.state.centre.y, b.state.velocity.x, b.state.velocity.y,
+                               b.state.theta, b.state.omega});
+    w.array(bodies, "state", rows.data(), c.state.bodies.size(), 6);
+
+    const hid_t solver = w.group(file, "solver");
+    w.array(solver, "row_start", c.solver.hierarchy_matrix.row_start);
+    w.array(solver, "column", c.solver.hierarchy_matrix.column);
+    w.array(solver, "value", c.solver.hierarchy_matrix.value);
+    w.attribute(solver, "solves_on_hierarchy", std::int32_t{c.solver.solves_on_hierarchy});
+    w.attribute(solver, "fresh_iterations", std::int32_t{c.solver.fresh_iterations});
+
+    const hid_t run = w.group(file, "run");
+    RunProgress progress = c.progress;
+    progress.for_each_value([&](const char* name, const auto& value) { w.array(run, name, values_of(value)); });
+  }
+  seal(tmp);
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec)
+    throw std::runtime_error(fmt::format("cannot rename '{}' to '{}': {}", tmp.string(), path.string(), ec.message()));
+  sync_directory(path.parent_path());
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& path) {
+  quiet_hdf5();
+  Reader r(path);
+  check_seal(path, r);
+  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) r.refuse("HDF5 cannot open it");
+  if (r.attribute<std::int32_t>(file, "format") != checkpoint_format) r.refuse("its format attribute differs from its header");
+
+  Checkpoint c;
+  c.case_name = r.text_attribute(file, "case_name");
+  c.state.time = r.attribute<double>(file, "time");
+  c.state.step = r.attribute<std::int64_t>(file, "step");
+  c.state.pinned_id = r.attribute<std::int32_t>(file, "pinned_id");
+
+  const hid_t case_group = r.group(file, "case");
+  const auto keys = r.strings(case_group, "keys"), values = r.strings(case_group, "values");
+  if (keys.size() != values.size()) r.refuse("its case has more keys than values, or fewer");
+  for (std::size_t k = 0; k < keys.size(); ++k) c.case_listing.emplace_back(keys[k], values[k]);
+  c.overrides = r.strings(case_group, "overrides");
+
+  const hid_t particles = r.group(file, "particles");
+  std::size_t n = 0;
+  bool first = true;
+  c.state.particles.for_each_field([&](std::string_view name, auto& field, bool) {
+    using T = typename std::decay_t<decltype(field)>::value_type;
+    const std::string key(name);
+    if constexpr (std::is_same_v<T, Vec2>)
+      field = r.vectors(particles, key.c_str());
+    else
+      field = r.array<T>(particles, key.c_str());
+    if (first) n = field.size();
+    first = false;
+    if (field.size() != n) r.refuse(fmt::format("particle field '{}' has {} entries, position {}", key, field.size(), n));
+  });
+  if (n == 0) r.refuse("it holds no particles");
+
+  const hid_t bodies = r.group(file, "bodies");
+  const std::vector<double> rows = r.array<double>(bodies, "state", 6);
+  c.state.bodies.resize(rows.size() / 6);
+  for (std::size_t b = 0; b < c.state.bodies.size(); ++b) {
+    const double* x = rows.data() + 6 * b;
+    c.state.bodies[b].state = BodyState{{x[0], x[1]}, {x[2], x[3]}, x[4], x[5]};
+  }
+  for (auto phase : c.state.particles.phase)
+    if (phase < fluid_phase || phase >= static_cast<std::int32_t>(c.state.bodies.size()))
+      r.refuse(fmt::format("a particle has phase {} with {} bodies", phase, c.state.bodies.size()));
+
+  const hid_t solver = r.group(file, "solver");
+  c.solver.hierarchy_matrix.row_start = r.array<std::int32_t>(solver, "row_start");
+  c.solver.hierarchy_matrix.column = r.array<std::int32_t>(solver, "column");
+  c.solver.hierarchy_matrix.value = r.array<double>(solver, "value");
+  c.solver.solves_on_hierarchy = r.attribute<std::int32_t>(solver, "solves_on_hierarchy");
+  c.solver.fresh_iterations = r.attribute<std::int32_t>(solver, "fresh_iterations");
+  if (!fits(c.solver.hierarchy_matrix, n)) r.refuse("its pressure solver's matrix does not fit its particles");
+
+  const hid_t run = r.group(file, "run");
+  c.progress.for_each_value([&](const char* name, auto& value) {
+    if (!assign(value, r.array<double>(run, name))) r.refuse(fmt::format("run value '{}' has the wrong size", name));
+  });
+  return c;
+}
+
+}  // namespace isph

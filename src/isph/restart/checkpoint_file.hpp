@@ -1,0 +1,44 @@
+#pragma once
+// A checkpoint: the whole state a run continues from (restart/resume.hpp), in one HDF5 file that standard
+// tools read (h5dump, h5py). Its layout:
+//   a 512-byte user block, which HDF5 skips: "isph checkpoint", the format version, the file's length in
+//     bytes and the zlib CRC-32 of every byte after the block, each on its own line; all are checked
+//     before HDF5 is given the file, so that a truncated or damaged file is refused, never parsed;
+//   attributes of /: format, case_name, time, step, pinned_id;
+//   /case/keys, /case/values: the case as run (cases/case_file.hpp model_listing); /case/overrides: the
+//     --set of the run and of its resumes;
+//   /particles/<field>: every ParticleSet field (Vec2 fields n x 2);
+//   /bodies/state: one row (x, y, u, v, theta, omega) per body;
+//   /solver/row_start, column, value, solves_on_hierarchy, fresh_iterations: the pressure solver's memory;
+//   /run/<name>: each value of RunProgress as a 1-D array of doubles.
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "isph/pressure/linear_solver.hpp"
+#include "isph/stepping/run_progress.hpp"
+#include "isph/stepping/state.hpp"
+
+namespace isph {
+
+inline constexpr int checkpoint_format = 1;
+
+struct Checkpoint {
+  std::string case_name;
+  std::vector<std::pair<std::string, std::string>> case_listing;  // key, value as the case file writes it
+  std::vector<std::string> overrides;                             // "key=value", in the order applied
+  State state;
+  SolverMemory solver;
+  RunProgress progress;
+};
+
+// Writes path atomically: PATH.tmp is written, synced to the disk and renamed over PATH, so that a
+// checkpoint is either complete or absent. std::runtime_error naming the path where it cannot be written.
+void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
+
+// Reads one back. InputError naming the file and why it is refused: not an isph checkpoint, truncated,
+// corrupt (its checksum), another format version, or contents that do not fit together.
+Checkpoint read_checkpoint(const std::filesystem::path& path);
+
+}  // namespace isph

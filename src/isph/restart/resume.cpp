@@ -1,0 +1,86 @@
+#include "isph/restart/resume.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <fstream>
+#include <iterator>
+#include <map>
+
+#include "isph/cases/case_file.hpp"
+#include "isph/core/errors.hpp"
+#include "isph/stepping/run.hpp"
+
+namespace isph {
+
+namespace {
+
+// The checkpoint taken with the case it came from, or InputError saying why not.
+ResumePoint take(const std::filesystem::path& file, const std::filesystem::path& case_file,
+                 const std::vector<std::string>& overrides) {
+  ResumePoint point;
+  point.file = file;
+  point.checkpoint = read_checkpoint(file);
+  Checkpoint& k = point.checkpoint;
+  k.overrides.insert(k.overrides.end(), overrides.begin(), overrides.end());
+  point.model = read_case_file(case_file, k.overrides);
+  point.model.name = k.case_name;
+  std::map<std::string, std::string> here;
+  for (auto& [key, value] : model_listing(point.model)) here.emplace(std::move(key), std::move(value));
+  for (const auto& [key, there] : k.case_listing) {
+    const auto found = here.find(key);
+    if (found == here.end())
+      throw InputError(fmt::format("checkpoint '{}' refused: it is from another case: its key {} is not in {}",
+                                   file.string(), key, case_file.string()));
+    if (found->second != there && !may_change_on_resume(key))
+      throw InputError(fmt::format("checkpoint '{}' refused: it is from another case: {} is {} there and {} in {}",
+                                   file.string(), key, there, found->second, case_file.string()));
+    here.erase(found);
+  }
+  if (!here.empty())
+    throw InputError(fmt::format("checkpoint '{}' refused: it is from another case: {} has {}, which it has not",
+                                 file.string(), case_file.string(), here.begin()->first));
+  return point;
+}
+
+}  // namespace
+
+bool may_change_on_resume(std::string_view key) {
+  constexpr std::array<std::string_view, 7> free{"numerics.end_time",       "numerics.max_steps",
+                                                 "output.plots",            "output.progress_interval",
+                                                 "output.checkpoints",      "output.checkpoint_interval",
+                                                 "output.checkpoint_wall_interval"};
+  return std::find(free.begin(), free.end(), key) != free.end();
+}
+
+ResumePoint find_resume_point(const std::filesystem::path& dir, const std::vector<std::string>& overrides,
+                              const std::optional<std::filesystem::path>& chosen) {
+  const auto case_file = dir / "case.toml";
+  if (!std::filesystem::is_regular_file(case_file))
+    throw InputError(fmt::format("'{}' is not a run folder: it has no case.toml", dir.string()));
+  if (chosen) return take(*chosen, case_file, overrides);
+
+  std::vector<std::filesystem::path> files;
+  const auto folder = checkpoint_folder(dir);
+  if (std::filesystem::is_directory(folder))
+    for (const auto& entry : std::filesystem::directory_iterator(folder))
+      if (entry.path().extension() == ".h5") files.push_back(entry.path());
+  if (files.empty()) throw InputError(fmt::format("'{}' has no checkpoint to resume from", folder.string()));
+  std::sort(files.rbegin(), files.rend());  // newest first: the names sort by step
+  std::vector<std::string> refused;
+  for (const auto& file : files) {
+    try {
+      ResumePoint point = take(file, case_file, overrides);
+      point.refused = std::move(refused);
+      return point;
+    } catch (const InputError& e) {
+      refused.emplace_back(e.what());
+    }
+  }
+  std::string why;
+  for (const auto& r : refused) why += "\n  " + r;
+  throw InputError(fmt::format("no checkpoint in '{}' can be resumed from:{}", folder.string(), why));
+}
+
+}  // namespace isph

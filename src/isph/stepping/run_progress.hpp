@@ -1,0 +1,76 @@
+#pragma once
+// What the time loop of a run keeps beside its Simulation (stepping/run.cpp): the clocks of its output
+// schedules, the running sums of the summary, and how far each output file has got. With the State and the
+// pressure solver's memory it is what a checkpoint holds (restart/checkpoint_file.hpp), every member
+// registered once in for_each_value.
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "isph/core/vec2.hpp"
+#include "isph/output/records.hpp"
+
+namespace isph {
+
+// Tracks the first crossing of a height by body 0, interpolating linearly between steps (notes §6).
+struct CrossingTracker {
+  double height = 6.0;
+  bool have_previous = false;
+  double t0 = 0.0, y0 = 0.0, v0 = 0.0;
+  std::optional<double> t, v;
+  void observe(double t_now, double y, double vy);
+};
+
+struct RunProgress {
+  // The output schedules, in simulated time.
+  double next_snapshot = 0.0, next_bodies_row = 0.0, next_checkpoint = 0.0;
+  double last_snapshot = -1.0;  // the time of the last snapshot written (a failure right after adds none)
+  bool height_snapshot_done = false;
+  // The summary's running sums and what it tracks.
+  double ppe_iterations = 0.0, driving = 0.0;
+  bool lateral_open = true;
+  double max_lateral_drift = 0.0;
+  Vec2 start_centre;
+  CrossingTracker y6;
+  std::vector<double> body_means;  // BodyMeans::saved()
+  double wall_seconds = 0.0;       // of the run's earlier legs, before the last resume
+  PhaseTimes times;                // the same, by phase
+  // How far the output files have got: the bytes of history.csv and bodies.csv, the snapshots' times.
+  double history_bytes = 0.0, bodies_bytes = 0.0;
+  std::vector<double> snapshot_times, outline_times;
+
+  template <class F>
+  void for_each_value(F&& f) {
+    f("next_snapshot", next_snapshot);
+    f("next_bodies_row", next_bodies_row);
+    f("next_checkpoint", next_checkpoint);
+    f("last_snapshot", last_snapshot);
+    f("height_snapshot_done", height_snapshot_done);
+    f("ppe_iterations", ppe_iterations);
+    f("driving", driving);
+    f("lateral_open", lateral_open);
+    f("max_lateral_drift", max_lateral_drift);
+    f("start_centre", start_centre);
+    f("y6_height", y6.height);
+    f("y6_have_previous", y6.have_previous);
+    f("y6_t0", y6.t0);
+    f("y6_y0", y6.y0);
+    f("y6_v0", y6.v0);
+    f("y6_t", y6.t);
+    f("y6_v", y6.v);
+    f("body_means", body_means);
+    f("wall_seconds", wall_seconds);
+    f("times_neighbours", times.neighbours);
+    f("times_operators", times.operators);
+    f("times_assembly", times.assembly);
+    f("times_solve", times.solve);
+    f("times_output", times.output);
+    f("history_bytes", history_bytes);
+    f("bodies_bytes", bodies_bytes);
+    f("snapshot_times", snapshot_times);
+    f("outline_times", outline_times);
+  }
+};
+
+}  // namespace isph
