@@ -168,6 +168,13 @@ class RunLoop {
       if (snapshots_) write_snapshot();
       finish("failed");
       throw;
+    } catch (const std::runtime_error& e) {  // an output that cannot be written (a full disk): keep the rest
+      summary_.failure = e.what();
+      try {
+        finish("failed");
+      } catch (const std::exception&) {  // the summary cannot be written either: the files keep what stands
+      }
+      throw;
     }
     if (c_.output.checkpoints && last_checkpoint_step_ != sim_->steps()) checkpoint();
     finish("completed");
