@@ -43,12 +43,9 @@ int main(int argc, char** argv) {
                                                {"numerics.resolution=" + r, "output.plots=false"});
     isph::Simulation sim(c);
     const double step = median_seconds([&] { sim.advance(); });
-    isph::Checkpoint k;
-    k.case_name = c.name;
-    k.case_listing = isph::model_listing(c);
-    k.state = sim.state();
-    k.solver = sim.solver_memory();
-    const double write = median_seconds([&] { isph::write_checkpoint(file, k); });
+    const isph::CaseOfRun case_of{c.name, isph::model_listing(c), {}};
+    const double write = median_seconds(
+        [&] { isph::write_checkpoint(file, case_of, sim.state(), sim.solver_memory(), isph::RunProgress{}); });
     const double read = median_seconds([&] { isph::read_checkpoint(file); });
     isph::CsrMatrix kept;
     const double copy = median_seconds([&] { kept = sim.pressure_system().matrix(); });

@@ -38,11 +38,9 @@ class CheckpointFile : public ::testing::Test {
     Simulation sim(c);
     for (int k = 0; k < 3; ++k) sim.advance();
     Checkpoint k;
-    k.case_name = c.name;
-    k.case_listing = model_listing(c);
-    k.overrides = {"numerics.resolution=6", "output.plots=false"};
+    k.case_of = {c.name, model_listing(c), {"numerics.resolution=6", "output.plots=false"}};
     k.state = sim.state();
-    k.solver = sim.solver_memory();
+    k.solver = *sim.solver_memory();
     k.progress.next_snapshot = 1.25;
     k.progress.y6.t = 0.5;
     k.progress.snapshot_times = {0.0, 0.5, 1.0};
@@ -74,12 +72,12 @@ TEST_F(CheckpointFile, WhatIsWrittenIsReadBackToTheBit) {
   const Checkpoint k = sample();
   ASSERT_GT(k.solver.hierarchy_matrix.rows(), 0) << "the AMG solver keeps the matrix of its hierarchy";
   const fs::path file = dir_ / "k.h5";
-  write_checkpoint(file, k);
+  write_checkpoint(file, k.case_of, k.state, &k.solver, k.progress);
   EXPECT_FALSE(fs::exists(dir_ / "k.h5.tmp"));
   const Checkpoint r = read_checkpoint(file);
-  EXPECT_EQ(r.case_name, k.case_name);
-  EXPECT_EQ(r.case_listing, k.case_listing);
-  EXPECT_EQ(r.overrides, k.overrides);
+  EXPECT_EQ(r.case_of.name, k.case_of.name);
+  EXPECT_EQ(r.case_of.listing, k.case_of.listing);
+  EXPECT_EQ(r.case_of.overrides, k.case_of.overrides);
   EXPECT_EQ(r.state.time, k.state.time);
   EXPECT_EQ(r.state.step, k.state.step);
   EXPECT_EQ(r.state.pinned_id, k.state.pinned_id);
@@ -109,7 +107,8 @@ TEST_F(CheckpointFile, WhatIsWrittenIsReadBackToTheBit) {
 
 TEST_F(CheckpointFile, EveryDamagedOrForeignFileIsRefusedSayingWhy) {
   const fs::path good = dir_ / "good.h5";
-  write_checkpoint(good, sample());
+  const Checkpoint k = sample();
+  write_checkpoint(good, k.case_of, k.state, &k.solver, k.progress);
   const std::string bytes = bytes_of(good);
 
   write_bytes(dir_ / "truncated.h5", bytes.substr(0, bytes.size() / 2));
@@ -152,7 +151,7 @@ TEST(SolverMemory, ARestoredSolverSolvesToTheBitsOfTheOneItWasTakenFrom) {
   const auto original = solver();
   Vector x = Vector::Zero(first_rhs.size());
   original->solve(first, first_rhs, x);
-  const SolverMemory memory = original->memory();
+  const SolverMemory memory = *original->memory();
   ASSERT_EQ(memory.hierarchy_matrix.value, first.value);
   EXPECT_EQ(memory.solves_on_hierarchy, 1);
 

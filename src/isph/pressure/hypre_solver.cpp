@@ -53,22 +53,20 @@ class HypreBiCGSTAB final : public LinearSolver {
     std::copy_n(b.data(), system_->count(), system_->b());
 
     guess_ = x;
-    SolveReport report = run(A, x, !system_->has_hierarchy() || steps_on_hierarchy_ >= max_reuse_);
+    SolveReport report = run(A, x, !system_->has_hierarchy() || memory_.solves_on_hierarchy >= max_reuse_);
     // A hierarchy that has aged (more iterations than right after its set-up, or no convergence: BiCGSTAB
     // can break down with a stale preconditioner) is rebuilt on this step's matrix and the solve repeated
     // from the same initial guess.
-    if (steps_on_hierarchy_ > 0 && (!report.converged || report.iterations > fresh_iterations_ + 2)) {
+    if (memory_.solves_on_hierarchy > 0 && (!report.converged || report.iterations > memory_.fresh_iterations + 2)) {
       x = guess_;
       report = run(A, x, true);
     }
-    if (steps_on_hierarchy_ == 0) fresh_iterations_ = report.iterations;
-    ++steps_on_hierarchy_;
+    if (memory_.solves_on_hierarchy == 0) memory_.fresh_iterations = report.iterations;
+    ++memory_.solves_on_hierarchy;
     return report;
   }
 
-  SolverMemory memory() const override {
-    return {hierarchy_matrix_, steps_on_hierarchy_, fresh_iterations_};
-  }
+  const SolverMemory* memory() const override { return &memory_; }
 
   // The hierarchy is rebuilt on the matrix it was built on; the next solve puts its own matrix in as the
   // fine level, as it does on a kept hierarchy (hypre_system.hpp). The set-up comes with one solve of that
@@ -79,8 +77,8 @@ class HypreBiCGSTAB final : public LinearSolver {
     Vector x = Vector::Zero(b.size());
     system_.reset();
     solve(m.hierarchy_matrix, b, x);  // a new system, so a new hierarchy on this matrix
-    steps_on_hierarchy_ = m.solves_on_hierarchy;
-    fresh_iterations_ = m.fresh_iterations;
+    memory_.solves_on_hierarchy = m.solves_on_hierarchy;
+    memory_.fresh_iterations = m.fresh_iterations;
   }
 
  private:
@@ -89,8 +87,8 @@ class HypreBiCGSTAB final : public LinearSolver {
     std::copy_n(x.data(), system_->count(), system_->x());
     if (rebuild) {
       system_->rebuild_hierarchy(tolerance_, max_iterations_);
-      steps_on_hierarchy_ = 0;
-      hierarchy_matrix_ = A;
+      memory_.solves_on_hierarchy = 0;
+      memory_.hierarchy_matrix = A;
     }
     SolveReport report = system_->solve(tolerance_);
     std::copy_n(system_->x(), system_->count(), x.data());
@@ -103,11 +101,10 @@ class HypreBiCGSTAB final : public LinearSolver {
   int max_iterations_;
   int max_reuse_;  // steps on one AMG hierarchy at the most
   int size_ = 0;
-  int steps_on_hierarchy_ = 0, fresh_iterations_ = 0;
   std::unique_ptr<SolverRanks> ranks_;   // the helper ranks, if any (declared first: destroyed last)
   std::unique_ptr<HypreSystem> system_;  // this process's rows, reused while the size stays
   Vector guess_;
-  CsrMatrix hierarchy_matrix_;  // the matrix of the last set-up: what a checkpoint needs (memory())
+  SolverMemory memory_;  // the matrix of the last set-up and the solves on it: what a checkpoint needs
 };
 
 }  // namespace

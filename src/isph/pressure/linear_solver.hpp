@@ -31,8 +31,9 @@ class LinearSolver {
   virtual ~LinearSolver() = default;
   // Solve A x = b to the relative tolerance, starting from the x given (warm start).
   virtual SolveReport solve(const CsrMatrix& A, const Vector& b, Vector& x) = 0;
-  // The memory above; solvers that build everything afresh in each solve have none.
-  virtual SolverMemory memory() const { return {}; }
+  // The memory above (kept by the solver, not copied); solvers that build everything afresh in each solve
+  // have none (nullptr).
+  virtual const SolverMemory* memory() const { return nullptr; }
   virtual void restore(const SolverMemory&) {}
 };
 

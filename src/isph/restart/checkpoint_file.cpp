@@ -133,21 +133,43 @@ class Writer {
   std::vector<hid_t> groups_;
 };
 
+}  // namespace
+
+void seal_checkpoint(std::string& bytes) {
+  if (bytes.size() < user_block) return;
+  bytes.replace(0, user_block, header_text(bytes.size(), crc_of(bytes.data() + user_block, bytes.size() - user_block)));
+}
+
+namespace {
+
+// The CRC-32 of a file's bytes from `offset` on, read a chunk at a time.
+std::uint32_t crc_from(std::istream& in, std::size_t offset) {
+  in.seekg(static_cast<std::streamoff>(offset));
+  std::vector<char> chunk(1 << 20);
+  uLong crc = crc32_z(0L, nullptr, 0);
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    crc = crc32_z(crc, reinterpret_cast<const Bytef*>(chunk.data()), static_cast<std::size_t>(in.gcount()));
+  }
+  return static_cast<std::uint32_t>(crc);
+}
+
 // Fills the user block: the file's length and the CRC-32 of what follows it; then syncs the file.
 void seal(const std::filesystem::path& path) {
   auto fail = [&](const char* what) {
     throw std::runtime_error(
         fmt::format("cannot write checkpoint '{}' ({}: {})", path.string(), what, std::strerror(errno)));
   };
-  std::string bytes;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || size < user_block) fail("reading it back");
+  std::uint32_t crc = 0;
   {
     std::ifstream in(path, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), {});
-    if (!in.eof() && in.fail()) fail("reading it back");
+    crc = crc_from(in, user_block);
+    if (in.bad()) fail("reading it back");
   }
-  if (bytes.size() < user_block) fail("too short");
-  const std::string header =
-      header_text(bytes.size(), crc_of(bytes.data() + user_block, bytes.size() - user_block));
+  const std::string header = header_text(size, crc);
   const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
   if (fd < 0) fail("opening");
   const bool ok = ::pwrite(fd, header.data(), header.size(), 0) == static_cast<ssize_t>(header.size()) &&
@@ -264,29 +286,28 @@ class Reader {
 
 // The user block's lines, checked against the file: refused unless it is complete and undamaged.
 void check_seal(const std::filesystem::path& path, const Reader& r) {
-  std::string bytes;
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) r.refuse("it cannot be opened");
-    bytes.assign(std::istreambuf_iterator<char>(in), {});
-  }
-  if (bytes.size() < magic.size() || bytes.compare(0, magic.size(), magic) != 0)
+  std::ifstream in(path, std::ios::binary);
+  if (!in) r.refuse("it cannot be opened");
+  std::string header(user_block, '\0');
+  in.read(header.data(), static_cast<std::streamsize>(header.size()));
+  header.resize(static_cast<std::size_t>(in.gcount()));
+  if (header.size() < magic.size() || header.compare(0, magic.size(), magic) != 0)
     r.refuse("it is not an isph checkpoint");
   int format = 0;
   unsigned long long length = 0;
   unsigned crc = 0;
-  const std::string header(bytes.data(), std::min(bytes.size(), user_block));
+  header.push_back('\0');
   if (std::sscanf(header.c_str() + magic.size(), "\nformat %d\nbytes %llu\ncrc32 %x\n", &format, &length, &crc) !=
       3)
     r.refuse("its header is damaged");
   if (format != checkpoint_format)
     r.refuse(fmt::format("it has format version {}, this isph reads version {}", format, checkpoint_format));
-  if (bytes.size() < length)
-    r.refuse(fmt::format("it is truncated: {} bytes of {}", bytes.size(), length));
-  if (bytes.size() != length || length < user_block)
-    r.refuse(fmt::format("it is {} bytes long, its header says {}", bytes.size(), length));
-  if (crc_of(bytes.data() + user_block, bytes.size() - user_block) != crc)
-    r.refuse("it is corrupt: its CRC-32 checksum does not match its contents");
+  const std::uintmax_t size = std::filesystem::file_size(path);
+  if (size < length) r.refuse(fmt::format("it is truncated: {} bytes of {}", size, length));
+  if (size != length || length < user_block)
+    r.refuse(fmt::format("it is {} bytes long, its header says {}", size, length));
+  in.clear();
+  if (crc_from(in, user_block) != crc) r.refuse("it is corrupt: its CRC-32 checksum does not match its contents");
 }
 
 // Every value of RunProgress as an array of doubles, and back.
@@ -322,7 +343,10 @@ bool fits(const CsrMatrix& m, std::size_t particles) {
 
 }  // namespace
 
-void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
+void write_checkpoint(const std::filesystem::path& path, const CaseOfRun& case_of, const State& state,
+                      const SolverMemory* solver_memory, const RunProgress& run_progress) {
+  const SolverMemory none;
+  const SolverMemory& memory = solver_memory ? *solver_memory : none;
   quiet_hdf5();
   std::filesystem::path tmp = path;
   tmp += ".tmp";
@@ -333,41 +357,41 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
     Writer w(tmp);
     w.check(file.valid(), "creating it");
     w.attribute(file, "format", std::int32_t{checkpoint_format});
-    w.attribute(file, "case_name", c.case_name);
-    w.attribute(file, "time", c.state.time);
-    w.attribute(file, "step", std::int64_t{c.state.step});
-    w.attribute(file, "pinned_id", std::int32_t{c.state.pinned_id});
+    w.attribute(file, "case_name", case_of.name);
+    w.attribute(file, "time", state.time);
+    w.attribute(file, "step", std::int64_t{state.step});
+    w.attribute(file, "pinned_id", std::int32_t{state.pinned_id});
 
     const hid_t case_group = w.group(file, "case");
     std::vector<std::string> keys, values;
-    for (const auto& [k, v] : c.case_listing) {
+    for (const auto& [k, v] : case_of.listing) {
       keys.push_back(k);
       values.push_back(v);
     }
     w.strings(case_group, "keys", keys);
     w.strings(case_group, "values", values);
-    w.strings(case_group, "overrides", c.overrides);
+    w.strings(case_group, "overrides", case_of.overrides);
 
     const hid_t particles = w.group(file, "particles");
-    c.state.particles.for_each_field(
+    state.particles.for_each_field(
         [&](std::string_view name, const auto& field, bool) { w.array(particles, std::string(name).c_str(), field); });
 
     const hid_t bodies = w.group(file, "bodies");
     std::vector<double> rows;
-    for (const auto& b : c.state.bodies)
+    for (const auto& b : state.bodies)
       rows.insert(rows.end(), {b.state.centre.x, b.state.centre.y, b.state.velocity.x, b.state.velocity.y,
                                b.state.theta, b.state.omega});
-    w.array(bodies, "state", rows.data(), c.state.bodies.size(), 6);
+    w.array(bodies, "state", rows.data(), state.bodies.size(), 6);
 
     const hid_t solver = w.group(file, "solver");
-    w.array(solver, "row_start", c.solver.hierarchy_matrix.row_start);
-    w.array(solver, "column", c.solver.hierarchy_matrix.column);
-    w.array(solver, "value", c.solver.hierarchy_matrix.value);
-    w.attribute(solver, "solves_on_hierarchy", std::int32_t{c.solver.solves_on_hierarchy});
-    w.attribute(solver, "fresh_iterations", std::int32_t{c.solver.fresh_iterations});
+    w.array(solver, "row_start", memory.hierarchy_matrix.row_start);
+    w.array(solver, "column", memory.hierarchy_matrix.column);
+    w.array(solver, "value", memory.hierarchy_matrix.value);
+    w.attribute(solver, "solves_on_hierarchy", std::int32_t{memory.solves_on_hierarchy});
+    w.attribute(solver, "fresh_iterations", std::int32_t{memory.fresh_iterations});
 
     const hid_t run = w.group(file, "run");
-    RunProgress progress = c.progress;
+    RunProgress progress = run_progress;  // for_each_value hands out references
     progress.for_each_value([&](const char* name, const auto& value) { w.array(run, name, values_of(value)); });
   }
   seal(tmp);
@@ -387,7 +411,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   if (r.attribute<std::int32_t>(file, "format") != checkpoint_format) r.refuse("its format attribute differs from its header");
 
   Checkpoint c;
-  c.case_name = r.text_attribute(file, "case_name");
+  c.case_of.name = r.text_attribute(file, "case_name");
   c.state.time = r.attribute<double>(file, "time");
   c.state.step = r.attribute<std::int64_t>(file, "step");
   c.state.pinned_id = r.attribute<std::int32_t>(file, "pinned_id");
@@ -395,8 +419,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   const hid_t case_group = r.group(file, "case");
   const auto keys = r.strings(case_group, "keys"), values = r.strings(case_group, "values");
   if (keys.size() != values.size()) r.refuse("its case has more keys than values, or fewer");
-  for (std::size_t k = 0; k < keys.size(); ++k) c.case_listing.emplace_back(keys[k], values[k]);
-  c.overrides = r.strings(case_group, "overrides");
+  for (std::size_t k = 0; k < keys.size(); ++k) c.case_of.listing.emplace_back(keys[k], values[k]);
+  c.case_of.overrides = r.strings(case_group, "overrides");
 
   const hid_t particles = r.group(file, "particles");
   std::size_t n = 0;

@@ -24,21 +24,33 @@ namespace isph {
 
 inline constexpr int checkpoint_format = 1;
 
+// What a checkpoint says of the case it was written by.
+struct CaseOfRun {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> listing;  // key, value as the case file writes it
+  std::vector<std::string> overrides;                        // "key=value", in the order applied
+};
+
 struct Checkpoint {
-  std::string case_name;
-  std::vector<std::pair<std::string, std::string>> case_listing;  // key, value as the case file writes it
-  std::vector<std::string> overrides;                             // "key=value", in the order applied
+  CaseOfRun case_of;
   State state;
   SolverMemory solver;
   RunProgress progress;
 };
 
 // Writes path atomically: PATH.tmp is written, synced to the disk and renamed over PATH, so that a
-// checkpoint is either complete or absent. std::runtime_error naming the path where it cannot be written.
-void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
+// checkpoint is either complete or absent. The parts are written where they stand (nothing is copied);
+// solver may be nullptr (a solver without memory). std::runtime_error naming the path where it cannot be
+// written.
+void write_checkpoint(const std::filesystem::path& path, const CaseOfRun& case_of, const State& state,
+                      const SolverMemory* solver, const RunProgress& progress);
 
 // Reads one back. InputError naming the file and why it is refused: not an isph checkpoint, truncated,
 // corrupt (its checksum), another format version, or contents that do not fit together.
 Checkpoint read_checkpoint(const std::filesystem::path& path);
+
+// Writes the user block of a checkpoint's bytes (its length and CRC-32) as write_checkpoint seals a file:
+// what lets the fuzz target of the reader reach past the seal. Bytes shorter than the block are left.
+void seal_checkpoint(std::string& bytes);
 
 }  // namespace isph

@@ -23,12 +23,12 @@ ResumePoint take(const std::filesystem::path& file, const std::filesystem::path&
   point.file = file;
   point.checkpoint = read_checkpoint(file);
   Checkpoint& k = point.checkpoint;
-  k.overrides.insert(k.overrides.end(), overrides.begin(), overrides.end());
-  point.model = read_case_file(case_file, k.overrides);
-  point.model.name = k.case_name;
+  k.case_of.overrides.insert(k.case_of.overrides.end(), overrides.begin(), overrides.end());
+  point.model = read_case_file(case_file, k.case_of.overrides);
+  point.model.name = k.case_of.name;
   std::map<std::string, std::string> here;
   for (auto& [key, value] : model_listing(point.model)) here.emplace(std::move(key), std::move(value));
-  for (const auto& [key, there] : k.case_listing) {
+  for (const auto& [key, there] : k.case_of.listing) {
     const auto found = here.find(key);
     if (found == here.end())
       throw InputError(fmt::format("checkpoint '{}' refused: it is from another case: its key {} is not in {}",

@@ -93,7 +93,7 @@ class RunLoop {
     const bool resumed = from.has_value();
     if (resumed) {
       progress_ = from->progress;
-      overrides_ = from->overrides;
+      overrides_ = from->case_of.overrides;
       summary_.resumed_from = from->state.step;
       sim_ = std::make_unique<Simulation>(c_, std::move(from->state));
       sim_->restore_solver(from->solver);
@@ -250,21 +250,16 @@ class RunLoop {
     ScopedTimer timer(output_time_.output);
     const auto folder = checkpoint_folder(options_.directory);
     std::filesystem::create_directories(folder);
-    Checkpoint k;
-    k.case_name = c_.name;
-    k.case_listing = model_listing(c_);
-    k.overrides = overrides_;
-    k.state = sim_->state();
-    k.solver = sim_->solver_memory();
-    k.progress = progress_;
-    k.progress.body_means = body_means_->saved();
-    k.progress.history_bytes = static_cast<double>(history_->size());
-    k.progress.bodies_bytes = bodies_csv_ ? static_cast<double>(bodies_csv_->size()) : 0.0;
-    if (snapshots_) k.progress.snapshot_times = snapshots_->times();
-    if (outlines_) k.progress.outline_times = outlines_->times();
-    k.progress.wall_seconds = progress_.wall_seconds + seconds_since(start_);
-    k.progress.times = progress_.times + sim_->times() + output_time_;
-    write_checkpoint(folder / checkpoint_name(sim_->steps()), k);
+    RunProgress now = progress_;
+    now.body_means = body_means_->saved();
+    now.history_bytes = static_cast<double>(history_->size());
+    now.bodies_bytes = bodies_csv_ ? static_cast<double>(bodies_csv_->size()) : 0.0;
+    if (snapshots_) now.snapshot_times = snapshots_->times();
+    if (outlines_) now.outline_times = outlines_->times();
+    now.wall_seconds = progress_.wall_seconds + seconds_since(start_);
+    now.times = progress_.times + sim_->times() + output_time_;
+    write_checkpoint(folder / checkpoint_name(sim_->steps()), {c_.name, model_listing(c_), overrides_},
+                     sim_->state(), sim_->solver_memory(), now);
     last_checkpoint_ = Clock::now();
     last_checkpoint_step_ = sim_->steps();
     while (sim_->time() >= progress_.next_checkpoint - 1e-9) progress_.next_checkpoint += checkpoint_interval();

@@ -78,7 +78,7 @@ class Simulation {
   ClosestApproach closest_approach();
 
   // What the pressure solver carries to the next step (a checkpoint keeps it), and its restoration.
-  SolverMemory solver_memory() const { return solver_->memory(); }
+  const SolverMemory* solver_memory() const { return solver_->memory(); }
   void restore_solver(const SolverMemory& m) { solver_->restore(m); }
 
   const PressureSystem& pressure_system() const { return ppe_; }
