@@ -30,13 +30,14 @@ void NeighbourList::build(const Points& points, const Kernel& kernel, CellGrid& 
   resize_for_overwrite(gradW, total);
 
   kernel.visit([&](const auto& k) {
+    const double cutoff2 = support2;  // a local of the lambda: clang 14 cannot reach support2 from the loop
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       std::int64_t at = offset[i];
       grid.for_each_near(x[i], [&](std::int32_t j) {
         const Vec2 rij = x[i] - x[j];
         const double r2 = norm2(rij);
-        if (r2 >= support2) return;
+        if (r2 >= cutoff2) return;
         const double r = std::sqrt(r2);
         index[at] = j;
         W[at] = k.W(r);
