@@ -11,6 +11,8 @@ endif()
 
 option(ISPH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ISPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ISPH_FUZZ "Build the libFuzzer targets of fuzz/ (clang; the fuzz preset), everything under ASan and UBSan"
+       OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
@@ -20,9 +22,13 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(muparser REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-if(ISPH_SANITIZE)
+if(ISPH_SANITIZE OR ISPH_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(ISPH_FUZZ)
+  # Coverage for libFuzzer in all code, and undefined behaviour as a crash the fuzzer sees.
+  add_compile_options(-fsanitize=fuzzer-no-link -fno-sanitize-recover=all)
 endif()
 
 file(GLOB_RECURSE ISPH_SOURCES CONFIGURE_DEPENDS src/isph/*.cpp)
@@ -80,3 +86,4 @@ if(ISPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(fuzz)

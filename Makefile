@@ -4,7 +4,7 @@ MAKEFLAGS += --no-print-directory
 DEMO_DIR ?= results/demo
 DEMO_RESOLUTION ?= 8
 
-.PHONY: deps build test demo demo-suspension bench study convergence sensitivity verify verify-convergence dkt clean
+.PHONY: deps build test fuzz demo demo-suspension bench study convergence sensitivity verify verify-convergence dkt clean
 
 deps:
 	@bash tools/install-deps.sh
@@ -17,6 +17,14 @@ test: deps
 	@cmake --preset release >/dev/null
 	@cmake --build build -j $(JOBS)
 	@ctest --test-dir build --output-on-failure -j $(JOBS)
+
+# libFuzzer targets (fuzz/) built with clang, ASan and UBSan, FUZZ_SECONDS each from their seed corpus.
+FUZZ_SECONDS ?= 60
+fuzz:
+	@bash tools/install-deps.sh fuzz
+	@cmake --preset fuzz >/dev/null
+	@cmake --build --preset fuzz -j $(JOBS)
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) bash fuzz/run.sh
 
 demo: build
 	./build/isph run cases/paper/C100.toml --out $(DEMO_DIR) \
@@ -57,4 +65,4 @@ dkt: build
 	@/usr/bin/python3 tools/dkt.py
 
 clean:
-	rm -rf build build-debug build-asan
+	rm -rf build build-debug build-asan build-fuzz

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages isph needs; idempotent and silent when nothing is missing.
+# `install-deps.sh fuzz` adds clang with libFuzzer and its OpenMP for the fuzz preset (make fuzz).
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
@@ -8,6 +9,7 @@ packages=(
   python3-matplotlib python3-numpy
   ffmpeg  # tools/animate.py writes MP4 through it (GIF through python3-pil, which python3-matplotlib needs)
 )
+[ "${1:-}" = fuzz ] && packages+=(clang libclang-rt-dev libomp-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
