@@ -267,6 +267,16 @@ TEST(CaseFileErrors, OverlappingBodies) {
   expect_contains(message, "overlaps body 0");
 }
 
+// Found by fuzz_case_file (fuzz/corpus/fuzz_case_file/regression_huge_ellipses.toml): two ellipses of
+// semi-axis 8e307 side by side in a box 1.7e308 wide reached the contact gap with an infinite outline.
+TEST(CaseFileErrors, ShapeTooLargeForADouble) {
+  const std::string message = error_of_text(
+      "[domain]\nwidth = 1.7e308\nheight = 40.0\n"
+      "[[bodies]]\nshape = \"ellipse\"\nsemi_axes = [8e307, 1.0]\ncenter = [8.5e307, 10.0]\n"
+      "[[bodies]]\nshape = \"ellipse\"\nsemi_axes = [8e307, 1.0]\ncenter = [8.5e307, 20.0]\n");
+  expect_contains(message, "case:6: bodies.0.semi_axes: ellipse: the shape is too large");
+}
+
 // A case without [[bodies]] is a fluid alone (the verification flows).
 TEST(CaseFile, NoBodyIsAFluidAlone) {
   EXPECT_TRUE(read_case_string("[fluid]\nreynolds = 39.1\n").bodies.empty());

@@ -345,6 +345,18 @@ TEST(Shape, BadInputThrowsNamingTheKey) {
   EXPECT_NO_THROW(Shape::rectangle({1.0, 0.5}, 0.25));
 }
 
+// Found by fuzz_case_file: an ellipse of semi-axis 8e307 has an infinite outline length, and the contact
+// gap's outline sampling then converted NaN to int (undefined behaviour) while checking two such bodies.
+TEST(Shape, TooLargeForADoubleIsRefused) {
+  EXPECT_THROW(Shape::ellipse({8e307, 1.0}), InputError);           // outline length 2 pi a = inf
+  EXPECT_THROW(Shape::ellipse({1e110, 1.0}), InputError);           // second moment ~ a^3 b = inf
+  EXPECT_THROW(Shape::disk(1e160), InputError);                     // area pi r^2 = inf
+  EXPECT_THROW(Shape::rectangle({1e100, 1e100}, 0.0), InputError);  // second moment
+  EXPECT_THROW(Shape::polygon({{0, 0}, {1e200, 0}, {0, 1e200}}, "bodies.0.vertices"), InputError);
+  EXPECT_NO_THROW(Shape::ellipse({1e70, 1.0}));
+  EXPECT_NO_THROW(Shape::disk(1e70));
+}
+
 TEST(PlacedShape, MapsBetweenTheFrames) {
   const Shape s = Shape::rectangle({1.0, 0.4}, 0.0);
   const PlacedShape placed{&s, {2.0, 3.0}, 0.5 * pi};  // the long side along y

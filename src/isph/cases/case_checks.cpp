@@ -169,7 +169,8 @@ void check_bodies(const Model& c, const Origins& origins) {
       shapes.push_back(shape_of(c.bodies[i], i));
     } catch (const InputError& e) {
       const std::string key = fmt::format("bodies.{}.{}", i, shape_keys(c.bodies[i].shape).front());
-      fail(origins, key, e.what());
+      const std::string what = e.what();  // the shape's own messages ("ellipse: ...") do not name the key
+      fail(origins, key, what.find(key) == std::string::npos ? fmt::format("{}: {}", key, what) : what);
     }
     check_inside_box(c, i, shapes[i], origins);
     for (std::size_t j = 0; j < i; ++j) check_apart(c, shapes, j, i, origins);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include "isph/core/errors.hpp"
 
@@ -112,6 +113,17 @@ class EllipseArc {
   std::vector<double> table_;
 };
 
+// The shape itself, once its measures are finite: sizes past about 1e77 (the second moment grows as the
+// fourth power of the size) overflow a double, and the outline sampling of the contact gap and the moments
+// would then work on inf and NaN.
+Shape with_finite_measures(Shape s, const std::string& what) {
+  for (double measure : {s.area(), s.second_moment(), s.outline_length(), s.bounding_radius()})
+    if (!std::isfinite(measure))
+      throw InputError(fmt::format(
+          "{}: the shape is too large: its area, second moment or outline length overflows a double", what));
+  return s;
+}
+
 }  // namespace
 
 Shape Shape::disk(double diameter) {
@@ -120,7 +132,7 @@ Shape Shape::disk(double diameter) {
   Shape s;
   s.kind_ = ShapeKind::disk;
   s.semi_axes_ = {0.5 * diameter, 0.5 * diameter};
-  return s;
+  return with_finite_measures(std::move(s), "disk");
 }
 
 Shape Shape::ellipse(Vec2 semi_axes) {
@@ -130,7 +142,7 @@ Shape Shape::ellipse(Vec2 semi_axes) {
   Shape s;
   s.kind_ = ShapeKind::ellipse;
   s.semi_axes_ = semi_axes;
-  return s;
+  return with_finite_measures(std::move(s), "ellipse");
 }
 
 Shape Shape::rectangle(Vec2 size, double corner_radius) {
@@ -144,7 +156,7 @@ Shape Shape::rectangle(Vec2 size, double corner_radius) {
   s.kind_ = ShapeKind::rectangle;
   s.semi_axes_ = 0.5 * size;
   s.corner_radius_ = std::min(corner_radius, most);
-  return s;
+  return with_finite_measures(std::move(s), "rectangle");
 }
 
 Shape Shape::polygon(std::vector<Vec2> vertices, const std::string& key) {
@@ -159,7 +171,7 @@ Shape Shape::polygon(std::vector<Vec2> vertices, const std::string& key) {
   s.vertex_s_.assign(1, 0.0);  // the arc length to each vertex, then the perimeter
   for (std::size_t i = 0; i < n; ++i)
     s.vertex_s_.push_back(s.vertex_s_.back() + norm(s.vertices_[(i + 1) % n] - s.vertices_[i]));
-  return s;
+  return with_finite_measures(std::move(s), key);
 }
 
 double Shape::area() const {
