@@ -4,7 +4,7 @@ MAKEFLAGS += --no-print-directory
 DEMO_DIR ?= results/demo
 DEMO_RESOLUTION ?= 8
 
-.PHONY: deps build test fuzz demo demo-suspension bench study convergence sensitivity verify verify-convergence dkt clean
+.PHONY: deps build test fuzz fuzz-runs demo demo-suspension bench study convergence sensitivity verify verify-convergence dkt clean
 
 deps:
 	@bash tools/install-deps.sh
@@ -25,6 +25,11 @@ fuzz:
 	@cmake --preset fuzz >/dev/null
 	@cmake --build --preset fuzz -j $(JOBS)
 	@FUZZ_SECONDS=$(FUZZ_SECONDS) bash fuzz/run.sh
+
+# Mutated shipped cases through `isph check` and three steps of `isph run` under a time and memory limit.
+FUZZ_RUNS ?= 200
+fuzz-runs: build
+	@/usr/bin/python3 tools/fuzz_runs.py --runs $(FUZZ_RUNS)
 
 demo: build
 	./build/isph run cases/paper/C100.toml --out $(DEMO_DIR) \
