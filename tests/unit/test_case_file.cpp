@@ -1,5 +1,6 @@
 // The case reader: shipped cases, defaults, --set overrides, and an InputError naming the key (and the line)
 // for each kind of bad input.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -275,6 +276,27 @@ TEST(CaseFileErrors, ShapeTooLargeForADouble) {
       "[[bodies]]\nshape = \"ellipse\"\nsemi_axes = [8e307, 1.0]\ncenter = [8.5e307, 10.0]\n"
       "[[bodies]]\nshape = \"ellipse\"\nsemi_axes = [8e307, 1.0]\ncenter = [8.5e307, 20.0]\n");
   expect_contains(message, "case:6: bodies.0.semi_axes: ellipse: the shape is too large");
+}
+
+// Found by make fuzz-runs (fuzz/runs/disk_wider_than_its_period.toml): a disk of diameter 2.04 in the
+// periodic 0.1 x 0.1 cell of the cylinder array passed check, and its run hung in the set-up.
+TEST(CaseFileErrors, BodyTooCloseToItsOwnPeriodicImage) {
+  // Periodic in x (2 wide, walls 4 apart), or in both directions (2 x 1.05); dx = 0.1.
+  auto periodic_case = [](const std::string& sides, double height, double diameter) {
+    return fmt::format(
+        "[domain]\nwidth = 2.0\nheight = {}\n[boundaries]\n{}\n[numerics]\nlayout = \"body_fitted\"\n"
+        "resolution = 10\n[[bodies]]\ncenter = [1.0, {}]\ndiameter = {}\n",
+        height, sides, 0.5 * height, diameter);
+  };
+  const std::string x = "left = \"periodic\"\nright = \"periodic\"";
+  const std::string wider = error_of_text(periodic_case(x, 4.0, 2.5));
+  expect_contains(wider, "bodies.0.diameter");
+  expect_contains(wider, "overlaps its own periodic image at [2, 0]");
+  expect_contains(error_of_text(periodic_case(x, 4.0, 1.95)), "is 0.05, less than dx = 0.1, from its own");
+  EXPECT_NO_THROW(read_case_string(periodic_case(x, 4.0, 1.9)));
+  const std::string xy = x + "\nbottom = \"periodic\"\ntop = \"periodic\"";
+  expect_contains(error_of_text(periodic_case(xy, 1.05, 1.0)), "its own periodic image at [0, 1.05]");
+  EXPECT_NO_THROW(read_case_string(periodic_case(xy, 1.2, 1.0)));
 }
 
 // A case without [[bodies]] is a fluid alone (the verification flows).

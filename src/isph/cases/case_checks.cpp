@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <vector>
 
 #include "isph/cases/case_keys.hpp"
 #include "isph/contact/gap.hpp"
@@ -139,6 +140,32 @@ void check_inside_box(const Model& c, std::size_t i, const Shape& shape, const O
        fmt::format("{} = {}: the body ({}) {}", key, show(x), name_of(shape_names, body.shape), what));
 }
 
+// Across a periodic side a body meets its own image, one period away (and, with two periodic sides, the
+// images along the diagonals): it keeps at least dx from each, as from another body.
+void check_clear_of_images(const Model& c, std::size_t i, const Shape& shape, const Origins& origins) {
+  const BodySpec& body = c.bodies[i];
+  const double w = c.domain.width, h = c.domain.height;
+  std::vector<Vec2> shifts;
+  if (c.domain.periodic_x()) shifts.push_back({w, 0.0});
+  if (c.domain.periodic_y()) shifts.push_back({0.0, h});
+  if (c.domain.periodic_x() && c.domain.periodic_y()) shifts.insert(shifts.end(), {{w, h}, {w, -h}});
+  for (const Vec2 shift : shifts) {
+    if (norm(shift) - 2.0 * shape.bounding_radius() > c.dx()) continue;
+    const double gap = gap_between({&shape, body.center, body.angle},
+                                   {&shape, body.center + shift, body.angle}, 0.125 * c.dx())
+                           .distance;
+    if (gap >= c.dx() * (1.0 - kSlack)) continue;
+    const std::string key = fmt::format("bodies.{}.{}", i, shape_keys(body.shape).front());
+    fail(
+        origins, key,
+        fmt::format("{}: the body ({}) {} its own periodic image at [{}, {}] from it (the period is {} x {})",
+                    key, name_of(shape_names, body.shape),
+                    gap <= kSlack ? std::string("overlaps")
+                                  : fmt::format("is {:.4g}, less than dx = {:.4g}, from", gap, c.dx()),
+                    shift.x, shift.y, w, h));
+  }
+}
+
 // The gap between two bodies as placed in the case (contact/gap.hpp), b at its image nearest a; bodies whose
 // bounding circles are more than dx apart are not looked at closer.
 double gap_of(const Model& c, const BodySpec& a, const Shape& sa, const BodySpec& b, const Shape& sb) {
@@ -173,6 +200,7 @@ void check_bodies(const Model& c, const Origins& origins) {
       fail(origins, key, what.find(key) == std::string::npos ? fmt::format("{}: {}", key, what) : what);
     }
     check_inside_box(c, i, shapes[i], origins);
+    check_clear_of_images(c, i, shapes[i], origins);
     for (std::size_t j = 0; j < i; ++j) check_apart(c, shapes, j, i, origins);
   }
 }
