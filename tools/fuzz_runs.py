@@ -35,7 +35,7 @@ CASES = [
     "cases/verification/cylinder_array.toml",
 ]
 STEPS = ["numerics.max_steps=3", "output.plots=false"]
-SMALL_RESOLUTIONS = [6, 8, 10, 12, 16, 20]  # the first that the unmutated case accepts is used
+SMALL_RESOLUTIONS = [6, 8, 10, 12, 16, 20]  # the first at which the unmutated case runs is used
 FINE = {"rejected by check", "refused by run (2)", "ran (0)", "numerical failure (3)"}
 
 NUMBER = re.compile(r"(?<![\w.+-])[+-]?(?:\d+\.?\d*(?:[eE][+-]?\d+)?|inf|nan)(?![\w.])")
