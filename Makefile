@@ -28,8 +28,9 @@ fuzz:
 
 # Mutated shipped cases through `isph check` and three steps of `isph run` under a time and memory limit.
 FUZZ_RUNS ?= 200
+FUZZ_SEED ?= 1
 fuzz-runs: build
-	@/usr/bin/python3 tools/fuzz_runs.py --runs $(FUZZ_RUNS)
+	@/usr/bin/python3 tools/fuzz_runs.py --runs $(FUZZ_RUNS) --seed $(FUZZ_SEED)
 
 demo: build
 	./build/isph run cases/paper/C100.toml --out $(DEMO_DIR) \
