@@ -4,7 +4,7 @@ MAKEFLAGS += --no-print-directory
 DEMO_DIR ?= results/demo
 DEMO_RESOLUTION ?= 8
 
-.PHONY: deps build test demo demo-suspension bench study convergence sensitivity verify verify-convergence dkt clean
+.PHONY: deps build test fuzz fuzz-runs demo demo-suspension bench study convergence sensitivity verify verify-convergence dkt clean
 
 deps:
 	@bash tools/install-deps.sh
@@ -17,6 +17,20 @@ test: deps
 	@cmake --preset release >/dev/null
 	@cmake --build build -j $(JOBS)
 	@ctest --test-dir build --output-on-failure -j $(JOBS)
+
+# libFuzzer targets (fuzz/) built with clang, ASan and UBSan, FUZZ_SECONDS each from their seed corpus.
+FUZZ_SECONDS ?= 60
+fuzz:
+	@bash tools/install-deps.sh fuzz
+	@cmake --preset fuzz >/dev/null
+	@cmake --build --preset fuzz -j $(JOBS)
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) bash fuzz/run.sh
+
+# Mutated shipped cases through `isph check` and three steps of `isph run` under a time and memory limit.
+FUZZ_RUNS ?= 200
+FUZZ_SEED ?= 1
+fuzz-runs: build
+	@/usr/bin/python3 tools/fuzz_runs.py --runs $(FUZZ_RUNS) --seed $(FUZZ_SEED)
 
 demo: build
 	./build/isph run cases/paper/C100.toml --out $(DEMO_DIR) \
@@ -57,4 +71,4 @@ dkt: build
 	@/usr/bin/python3 tools/dkt.py
 
 clean:
-	rm -rf build build-debug build-asan
+	rm -rf build build-debug build-asan build-fuzz
