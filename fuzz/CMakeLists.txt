@@ -34,3 +34,4 @@ endfunction()
 
 isph_fuzz_target(fuzz_case_file)
 isph_fuzz_target(fuzz_expression)
+isph_fuzz_target(fuzz_checkpoint)

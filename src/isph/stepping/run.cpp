@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -52,6 +53,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr std::size_t checkpoints_kept = 2;
+
+// The first time of a schedule of this interval after t (with the schedules' 1e-9 against rounding), as a
+// product, so that a tiny interval costs no loop.
+double next_after(double t, double interval) { return interval * (std::floor((t + 1e-9) / interval) + 1.0); }
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -199,8 +204,7 @@ class RunLoop {
       history_->write(r);
       if (bodies_csv_ && r.t >= progress_.next_bodies_row - 1e-9) {
         bodies_csv_->write(r);
-        while (progress_.next_bodies_row <= r.t + 1e-9 && c_.output.bodies_interval > 0.0)
-          progress_.next_bodies_row += c_.output.bodies_interval;
+        if (c_.output.bodies_interval > 0.0) progress_.next_bodies_row = next_after(r.t, c_.output.bodies_interval);
       }
     }
     body_means_->add(r);
@@ -221,7 +225,7 @@ class RunLoop {
     }
     if (snapshots_ && c_.output.snapshot_interval > 0.0 && sim_->time() >= progress_.next_snapshot - 1e-9) {
       write_snapshot();
-      while (progress_.next_snapshot <= sim_->time() + 1e-9) progress_.next_snapshot += c_.output.snapshot_interval;
+      progress_.next_snapshot = next_after(sim_->time(), c_.output.snapshot_interval);
     }
     if (options_.progress && seconds_since(last_progress_) > c_.output.progress_interval) {
       print_progress(r, c_.numerics.end_time, seconds_since(start_), t_start_);
@@ -262,7 +266,7 @@ class RunLoop {
                      sim_->state(), sim_->solver_memory(), now);
     last_checkpoint_ = Clock::now();
     last_checkpoint_step_ = sim_->steps();
-    while (sim_->time() >= progress_.next_checkpoint - 1e-9) progress_.next_checkpoint += checkpoint_interval();
+    progress_.next_checkpoint = next_after(sim_->time(), checkpoint_interval());
 
     std::vector<std::filesystem::path> kept;
     for (const auto& entry : std::filesystem::directory_iterator(folder))
