@@ -129,11 +129,18 @@ int run_and_signal(const fs::path& case_file, const fs::path& out, const std::ve
 const std::vector<std::string> kSignalled = {"numerics.resolution=4", "numerics.end_time=2.5",
                                               "output.checkpoint_interval=1", "output.snapshot_interval=0"};
 
-TEST(Stopping, SigtermEndsWithACheckpointAndTheResumedRunIsExact) {
-  TempDir dir;
+// The case file of the signalled runs, written into dir, and the run of it that never stops, in dir/whole.
+fs::path case_and_whole_run(const TempDir& dir) {
   const fs::path case_file = dir / "C100.toml";
   write_file(case_file, paper_case());
-  ASSERT_EQ(run_isph(run_args(case_file, dir / "whole", kSignalled), dir.path()).exit_code, 0);
+  const RunResult whole = run_isph(run_args(case_file, dir / "whole", kSignalled), dir.path());
+  EXPECT_EQ(whole.exit_code, 0) << whole;
+  return case_file;
+}
+
+TEST(Stopping, SigtermEndsWithACheckpointAndTheResumedRunIsExact) {
+  TempDir dir;
+  const fs::path case_file = case_and_whole_run(dir);
 
   const fs::path stopped = dir / "stopped";
   EXPECT_EQ(run_and_signal(case_file, stopped, kSignalled, "TERM", 10, dir.path()), 128 + 15)
@@ -154,9 +161,7 @@ TEST(Stopping, SigtermEndsWithACheckpointAndTheResumedRunIsExact) {
 
 TEST(Stopping, SigkillBetweenCheckpointsResumesFromTheEarlierOneExactly) {
   TempDir dir;
-  const fs::path case_file = dir / "C100.toml";
-  write_file(case_file, paper_case());
-  ASSERT_EQ(run_isph(run_args(case_file, dir / "whole", kSignalled), dir.path()).exit_code, 0);
+  const fs::path case_file = case_and_whole_run(dir);
 
   const fs::path killed = dir / "killed";
   EXPECT_EQ(run_and_signal(case_file, killed, kSignalled, "KILL", 13, dir.path()), 128 + 9);
