@@ -16,7 +16,7 @@
 #include "isph/core/errors.hpp"
 #include "isph/core/stop_request.hpp"
 #include "isph/restart/resume.hpp"
-#include "isph/stepping/run.hpp"
+#include "isph/run/run.hpp"
 
 namespace {
 

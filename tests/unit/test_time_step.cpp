@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "isph/stepping/run.hpp"
+#include "isph/run/run.hpp"
 #include "isph/stepping/time_step.hpp"
 
 namespace isph {

@@ -9,7 +9,7 @@ struct Output {
   int history_bodies = 10;      // history.csv has columns for the first this many bodies
   double bodies_interval = 0.0;  // simulated time between rows of bodies.csv; 0: every step
   double progress_interval = 1.0;  // wall seconds between progress lines on a terminal
-  bool checkpoints = true;         // write checkpoints (stepping/run.hpp; restart/checkpoint_file.hpp)
+  bool checkpoints = true;         // write checkpoints (run/run.hpp; restart/checkpoint_file.hpp)
   double checkpoint_interval = 0.0;  // simulated time between checkpoints; 0: end_time / 4
   double checkpoint_wall_interval = 600.0;  // wall seconds between checkpoints besides; 0: none by the clock
 };

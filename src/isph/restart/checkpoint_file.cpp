@@ -135,6 +135,12 @@ class Writer {
 
 }  // namespace
 
+std::filesystem::path checkpoint_folder(const std::filesystem::path& run_directory) {
+  return run_directory / "checkpoints";
+}
+
+std::filesystem::path checkpoint_name(std::int64_t step) { return fmt::format("checkpoint_{:010d}.h5", step); }
+
 void seal_checkpoint(std::string& bytes) {
   if (bytes.size() < user_block) return;
   bytes.replace(0, user_block, header_text(bytes.size(), crc_of(bytes.data() + user_block, bytes.size() - user_block)));

@@ -17,12 +17,16 @@
 #include <vector>
 
 #include "isph/pressure/linear_solver.hpp"
-#include "isph/stepping/run_progress.hpp"
+#include "isph/restart/run_progress.hpp"
 #include "isph/stepping/state.hpp"
 
 namespace isph {
 
 inline constexpr int checkpoint_format = 1;
+
+// The checkpoints of a run folder, and the name of the one written at a step (names sort by step).
+std::filesystem::path checkpoint_folder(const std::filesystem::path& run_directory);
+std::filesystem::path checkpoint_name(std::int64_t step);
 
 // What a checkpoint says of the case it was written by.
 struct CaseOfRun {

@@ -10,7 +10,6 @@
 
 #include "isph/cases/case_file.hpp"
 #include "isph/core/errors.hpp"
-#include "isph/stepping/run.hpp"
 
 namespace isph {
 

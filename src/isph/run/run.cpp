@@ -1,4 +1,4 @@
-#include "isph/stepping/run.hpp"
+#include "isph/run/run.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -26,28 +26,10 @@
 #include "isph/output/vtk_outlines.hpp"
 #include "isph/output/vtk_snapshots.hpp"
 #include "isph/stepping/body_outlines.hpp"
-#include "isph/stepping/run_progress.hpp"
+#include "isph/restart/run_progress.hpp"
 #include "isph/stepping/simulation.hpp"
 
 namespace isph {
-
-void CrossingTracker::observe(double t_now, double y, double vy) {
-  if (!t && have_previous && y0 > height && y <= height) {
-    const double f = (y0 - height) / (y0 - y);
-    t = t0 + f * (t_now - t0);
-    v = v0 + f * (vy - v0);
-  }
-  have_previous = true;
-  t0 = t_now;
-  y0 = y;
-  v0 = vy;
-}
-
-std::filesystem::path checkpoint_folder(const std::filesystem::path& run_directory) {
-  return run_directory / "checkpoints";
-}
-
-std::filesystem::path checkpoint_name(std::int64_t step) { return fmt::format("checkpoint_{:010d}.h5", step); }
 
 namespace {
 

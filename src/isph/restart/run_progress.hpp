@@ -1,5 +1,5 @@
 #pragma once
-// What the time loop of a run keeps beside its Simulation (stepping/run.cpp): the clocks of its output
+// What the time loop of a run keeps beside its Simulation (run/run.cpp): the clocks of its output
 // schedules, the running sums of the summary, and how far each output file has got. With the State and the
 // pressure solver's memory it is what a checkpoint holds (restart/checkpoint_file.hpp), every member
 // registered once in for_each_value.
@@ -19,7 +19,17 @@ struct CrossingTracker {
   bool have_previous = false;
   double t0 = 0.0, y0 = 0.0, v0 = 0.0;
   std::optional<double> t, v;
-  void observe(double t_now, double y, double vy);
+  void observe(double t_now, double y, double vy) {
+    if (!t && have_previous && y0 > height && y <= height) {
+      const double f = (y0 - height) / (y0 - y);
+      t = t0 + f * (t_now - t0);
+      v = v0 + f * (vy - v0);
+    }
+    have_previous = true;
+    t0 = t_now;
+    y0 = y;
+    v0 = vy;
+  }
 };
 
 struct RunProgress {

@@ -33,8 +33,4 @@ RunSummary run_case(const Model& c, const RunOptions& options);
 // run.
 RunSummary resume_case(const Model& c, const RunOptions& options, Checkpoint from);
 
-// The checkpoints of a run folder, and the name of the one written at a step.
-std::filesystem::path checkpoint_folder(const std::filesystem::path& run_directory);
-std::filesystem::path checkpoint_name(std::int64_t step);
-
 }  // namespace isph
