@@ -15,7 +15,7 @@
 
 namespace {
 
-constexpr int exit_input = 2, exit_numerical = 3;
+constexpr int exit_input = isph::exit_status_input, exit_numerical = isph::exit_status_numerical;
 
 std::string optional_number(const std::optional<double>& v, const char* format) {
   return v ? fmt::format(fmt::runtime(format), *v) : std::string("never");

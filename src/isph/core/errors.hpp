@@ -15,4 +15,7 @@ struct NumericalFailure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The exit statuses of the two (also for what ends a run without unwinding, as the helper ranks' watchdog).
+inline constexpr int exit_status_input = 2, exit_status_numerical = 3;
+
 }  // namespace isph

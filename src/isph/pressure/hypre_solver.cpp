@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "isph/core/parallel.hpp"
 #include "isph/pressure/hypre_system.hpp"
@@ -45,7 +46,9 @@ class HypreBiCGSTAB final : public LinearSolver {
                                               ranks_ ? ranks_->first_row(1, n) : n);
       size_ = n;
     }
+    std::optional<HelperWatchdog::Solve> watched;  // from the first message to a helper to the last
     if (ranks_) {
+      watched.emplace(ranks_->watchdog(), n);
       release_idle_threads();
       ranks_->send_rows(A, b);
     }

@@ -22,7 +22,7 @@ namespace {
 
 using Op = SolverRanks::Op;
 using Command = SolverRanks::Command;
-enum Tag : int { command_tag = 1, row_start_tag, column_tag, value_tag, b_tag, x_tag };
+enum Tag : int { command_tag = 1, row_start_tag, column_tag, value_tag, b_tag, x_tag, pid_tag };
 
 // A helper waits for rank 0's next command in a blocking read of a named pipe, which costs no CPU (MPI's
 // own receive polls a core at full speed, and even a sleeping poll slows the run's OpenMP sweeps): rank 0
@@ -31,10 +31,11 @@ std::string wake_pipe(pid_t rank0, int rank) {
   return "/tmp/isph-" + std::to_string(rank0) + "-rank" + std::to_string(rank);
 }
 
-// Rank 0's end of a helper's pipe, once the helper has opened the other end (within 30 s).
+// Rank 0's end of a helper's pipe, once the helper has opened the other end (within 30 s). Not inherited by
+// what rank 0 starts (the plots), so that a helper still sees rank 0's end close when it ends.
 int open_wake_pipe(const std::string& path) {
   for (int tries = 0; tries < 30000; ++tries) {
-    const int fd = open(path.c_str(), O_WRONLY | O_NONBLOCK);
+    const int fd = open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd >= 0) {
       fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
       return fd;
@@ -57,9 +58,11 @@ Command wait_for_command(MPI_Comm comm, int wake) {
 
 void SolverRanks::send_command(const Command& c, int rank) {
   const char byte = 1;
-  if (write(wake_[static_cast<std::size_t>(rank)], &byte, 1) != 1) {  // its pipe has no reader: it is gone
+  const int gone = watchdog_ ? watchdog_->gone() : 0;
+  if (gone != 0 || write(wake_[static_cast<std::size_t>(rank)], &byte, 1) != 1) {  // no reader: it is gone
     broken_ = true;
-    throw NumericalFailure("the helper rank " + std::to_string(rank) + " of the pressure solve has stopped");
+    throw NumericalFailure("the helper rank " + std::to_string(gone != 0 ? gone : rank) +
+                           " of the pressure solve has stopped");
   }
   MPI_Send(&c, sizeof c, MPI_BYTE, rank, command_tag, comm_);
 }
@@ -113,7 +116,20 @@ std::unique_ptr<SolverRanks> SolverRanks::spawn(int ranks, std::string& failure)
     failure = "a helper started but did not open its pipe within 30 s";
     return nullptr;
   }
+  solver_ranks->receive_pids_and_watch();
   return solver_ranks;
+}
+
+// Each helper sends its process id once it is connected (serve_pressure_solves), for the watchdog's
+// messages and for ending the others where one is gone.
+void SolverRanks::receive_pids_and_watch() {
+  std::vector<HelperWatchdog::Helper> helpers;
+  for (int r = 1; r < size_; ++r) {
+    int pid = 0;
+    MPI_Recv(&pid, 1, MPI_INT, r, pid_tag, comm_, MPI_STATUS_IGNORE);
+    helpers.push_back({r, static_cast<pid_t>(pid), wake_[static_cast<std::size_t>(r)]});
+  }
+  watchdog_ = std::make_unique<HelperWatchdog>(std::move(helpers));
 }
 
 SolverRanks::SolverRanks(MPI_Comm inter, MPI_Comm comm, std::vector<int> wake)
@@ -122,6 +138,7 @@ SolverRanks::SolverRanks(MPI_Comm inter, MPI_Comm comm, std::vector<int> wake)
 }
 
 SolverRanks::~SolverRanks() {
+  watchdog_.reset();  // the helpers' ends of their pipes close as they stop
   if (mpi_finalised()) return;
   for (int r = 1; r < size_; ++r) {
     try {
@@ -182,8 +199,12 @@ int serve_pressure_solves(int argc, char** argv) {
   MPI_Intercomm_merge(parent, 1, &comm);
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  const int wake = open(wake_pipe(rank0, rank).c_str(), O_RDONLY);
+  // Not inherited by anything MPI or hypre might start: rank 0 sees this end close when this process ends.
+  const int wake = open(wake_pipe(rank0, rank).c_str(), O_RDONLY | O_CLOEXEC);
   if (wake < 0) return 1;
+  // Only now: rank 0 takes part in MPI again once it has opened every helper's pipe.
+  const int pid = static_cast<int>(getpid());
+  MPI_Send(&pid, 1, MPI_INT, 0, pid_tag, comm);
   std::unique_ptr<HypreSystem> system;
   std::vector<std::int32_t> row_start, column;
   std::vector<double> value;

@@ -2,7 +2,8 @@
 // The pressure solve on several MPI ranks (only where isph is built with hypre). Rank 0 is the isph run
 // itself; ranks 1.. are helper processes it spawns (the isph_pressure_worker executable), which receive
 // their block of rows of each step's PPE, take part in hypre's solve and send their part of the solution
-// back. Between solves a helper sleeps, so that the run's OpenMP threads have the cores.
+// back. Between solves a helper sleeps, so that the run's OpenMP threads have the cores. A watchdog
+// (helper_watchdog.hpp) ends the run with status 3 where a helper goes or stalls inside a solve.
 #include <mpi.h>
 
 #include <memory>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "isph/pressure/csr_matrix.hpp"
+#include "isph/pressure/helper_watchdog.hpp"
 #include "isph/pressure/linear_solver.hpp"
 
 namespace isph {
@@ -25,7 +27,8 @@ class SolverRanks {
   };
 
   // Spawn ranks - 1 helpers; nullptr (and why in `failure`) where they cannot be started. A helper that
-  // stops during the run is a NumericalFailure at the next command sent to it.
+  // stops between solves is a NumericalFailure at the next command sent to it; one that stops inside a
+  // solve (see watchdog()) ends the process.
   static std::unique_ptr<SolverRanks> spawn(int ranks, std::string& failure);
   ~SolverRanks();  // stops the helpers
   SolverRanks(const SolverRanks&) = delete;
@@ -42,14 +45,19 @@ class SolverRanks {
   void send_solve(const Vector& x, bool rebuild, double tolerance, int max_iterations);
   // The helpers' parts of the solution, into x.
   void receive_solution(Vector& x);
+  // Whoever calls the members above for one solve holds a HelperWatchdog::Solve of it from before the
+  // first to after the last, so that the watchdog knows when rank 0 may be blocked on a helper.
+  HelperWatchdog& watchdog() { return *watchdog_; }
 
  private:
   SolverRanks(MPI_Comm inter, MPI_Comm comm, std::vector<int> wake);
+  void receive_pids_and_watch();
   void send_command(const Command& c, int rank);
   MPI_Comm inter_, comm_;
   std::vector<int> wake_;  // per helper rank, the write end of its wake-up pipe
   int size_ = 1;
   bool broken_ = false;  // a helper is gone
+  std::unique_ptr<HelperWatchdog> watchdog_;
   std::vector<std::int32_t> rebased_;
 };
 
