@@ -12,6 +12,7 @@
 #include "isph/cases/case_file.hpp"
 #include "isph/core/errors.hpp"
 #include "isph/stepping/run.hpp"
+#include "isph/stepping/run_size.hpp"
 
 namespace {
 
@@ -74,9 +75,15 @@ int main(int argc, char** argv) {
 
   try {
     const isph::Model c = isph::read_case_file(case_path, overrides);
+    // Both refuse a case too large for this machine: check is where a typo in the box should show.
+    const isph::RunSize size = isph::estimate_run_size(c);
+    const std::optional<double> available = isph::available_memory();
+    isph::check_run_size(c, size, available);
     if (check->parsed()) {
-      fmt::print("{}: valid ({} bod{}, d/dx = {:g}, end_time = {:g})\n", case_path, c.bodies.size(),
-                 c.bodies.size() == 1 ? "y" : "ies", c.numerics.resolution, c.numerics.end_time);
+      fmt::print("{}: valid ({} bod{}, d/dx = {:g}, end_time = {:g}); {}{}\n", case_path, c.bodies.size(),
+                 c.bodies.size() == 1 ? "y" : "ies", c.numerics.resolution, c.numerics.end_time,
+                 isph::describe(size),
+                 available ? fmt::format(" ({} available)", isph::gib(*available)) : std::string());
       return 0;
     }
     if (threads > 0) omp_set_num_threads(threads);

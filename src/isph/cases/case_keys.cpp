@@ -280,6 +280,9 @@ std::vector<KeySpec> make_keys() {
           "steps between reorderings by cell"),
       key("max_steps", &N::max_steps, "steps", at_least(0),
           "the run stops after this many steps; 0: no limit"),
+      key("memory_limit", &N::memory_limit, "GiB", non_negative,
+          "a case whose estimated memory exceeds this is refused before its set-up; 0: the memory "
+          "available when it starts"),
       key("snapshot_interval", &O::snapshot_interval, time, non_negative,
           "time between VTK snapshots; 0: none", Dimension::time),
       key("snapshot_at_y", &O::snapshot_at_y, "L", std::nullopt,

@@ -81,6 +81,7 @@ struct Numerics {
   int ppe_ranks = 1;          // MPI ranks of the bicgstab-amg solve (this process and ppe_ranks - 1 helpers)
   int reorder_interval = 20;  // steps between reorderings of particles by cell
   int max_steps = 0;          // 0: no limit
+  double memory_limit = 0.0;  // GiB a run may take (stepping/run_size.hpp); 0: what the machine has free
 };
 
 }  // namespace isph

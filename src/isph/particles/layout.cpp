@@ -76,6 +76,12 @@ LatticeAxis lattice_axis(double length, double dx, bool periodic) {
   return {count, length / count};
 }
 
+double layout_size_estimate(const Model& c) {
+  const double dx = c.dx();
+  const double spacing = c.numerics.layout == Layout::rings ? radial_spacing(c) : dx;
+  return std::floor(c.domain.width / dx + 1e-9) * std::floor(c.domain.height / spacing + 1e-9);
+}
+
 ParticleSet make_layout(const Model& c) {
   std::vector<Shape> shapes;
   for (std::size_t b = 0; b < c.bodies.size(); ++b) shapes.push_back(shape_of(c.bodies[b], b));

@@ -11,6 +11,10 @@ namespace isph {
 // each from angle 0; both layouts keep at least dx/2 from every wall.
 ParticleSet make_layout(const Model& c);
 
+// About how many particles make_layout makes (within a few per cent), without making them: one per dx^2
+// of the box (the rings: one per dx dr), in floating point, so that any box can be sized.
+double layout_size_estimate(const Model& c);
+
 // Lattice points (i + 1/2) s along an axis of this length: s = dx between walls (the last gap takes what is
 // left); along a periodic axis a whole number of spacings nearest dx fills the period, so that the seam is
 // one spacing like every other.

@@ -1,0 +1,129 @@
+// How large a run will be, and whether it fits (run_size.hpp).
+#include "isph/stepping/run_size.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "isph/core/errors.hpp"
+#include "isph/kernels/kernels.hpp"
+#include "isph/particles/layout.hpp"
+
+namespace isph {
+
+namespace {
+
+// Peak resident memory of C100 runs at d/dx = 12 to 48 (27k to 441k particles), fitted as a fixed part
+// per process and a part per particle, each rounded up (docs/decisions.md has the measurements).
+constexpr double process_bytes = 20.0 * 1024 * 1024;  // the program, its libraries, MPI
+double bytes_per_particle(LinearSolverKind solver) {
+  switch (solver) {
+    case LinearSolverKind::bicgstab_amg:
+      return 1900.0;
+    case LinearSolverKind::bicgstab_ilut:
+      return 6000.0;  // the incomplete factors
+    case LinearSolverKind::bicgstab_jacobi:
+      return 2300.0;
+  }
+  return 6000.0;
+}
+constexpr double implicit_viscosity_bytes = 250.0;  // per particle, with numerics.viscous_step = "implicit"
+constexpr double helper_bytes = 1300.0;             // per particle in the helper ranks' rows (bicgstab-amg)
+
+constexpr double index_limit = std::numeric_limits<std::int32_t>::max();
+
+// A "Key:   value kB" line of /proc/meminfo, in bytes.
+std::optional<double> meminfo(const std::string& key) {
+  std::ifstream in("/proc/meminfo");
+  std::string name, unit;
+  double value = 0.0;
+  while (in >> name >> value) {
+    std::getline(in, unit);
+    if (name == key + ":") return value * 1024.0;
+  }
+  return std::nullopt;
+}
+
+std::optional<double> number_in(const char* path) {
+  std::ifstream in(path);
+  double value = 0.0;
+  if (in >> value) return value;  // "max" (no limit) reads as nothing
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string gib(double bytes) {
+  const double g = bytes / bytes_per_gib;
+  return g < 100.0 ? fmt::format("{:.3g} GiB", g) : fmt::format("{:.0f} GiB", g);
+}
+
+// 62,854 as "62,900", 2.59e9 as "2.59 billion".
+std::string count_text(double n) {
+  if (n >= 1e9) return fmt::format("{:.3g} billion", n / 1e9);
+  if (n >= 1e6) return fmt::format("{:.3g} million", n / 1e6);
+  const double unit = n >= 1000.0 ? std::pow(10.0, std::floor(std::log10(n)) - 2.0) : 1.0;
+  const auto rounded = static_cast<long long>(std::round(n / unit) * unit);
+  return rounded >= 1000 ? fmt::format("{},{:03}", rounded / 1000, rounded % 1000)
+                         : fmt::format("{}", rounded);
+}
+
+RunSize estimate_run_size(const Model& c) {
+  RunSize size;
+  size.particles = layout_size_estimate(c);
+  const double reach = Kernel(c.numerics.kernel, c.h()).support() / c.dx();
+  size.matrix_entries = size.particles * (std::numbers::pi * reach * reach + 1.0);
+  double per_particle = bytes_per_particle(c.numerics.ppe_solver);
+  if (c.numerics.viscous_step == ViscousStep::backward_euler) per_particle += implicit_viscosity_bytes;
+  size.bytes = process_bytes + size.particles * per_particle;
+  const int ranks = c.numerics.ppe_solver == LinearSolverKind::bicgstab_amg ? c.numerics.ppe_ranks : 1;
+  if (ranks > 1)
+    size.bytes += (ranks - 1) * process_bytes + helper_bytes * size.particles * (ranks - 1) / ranks;
+  return size;
+}
+
+std::optional<double> available_memory() {
+  std::optional<double> free = meminfo("MemAvailable");
+  std::optional<double> room;  // what the control group allows beyond what it holds
+  if (const auto max = number_in("/sys/fs/cgroup/memory.max")) {
+    room = *max - number_in("/sys/fs/cgroup/memory.current").value_or(0.0);
+  } else if (const auto limit = number_in("/sys/fs/cgroup/memory/memory.limit_in_bytes")) {
+    room = *limit - number_in("/sys/fs/cgroup/memory/memory.usage_in_bytes").value_or(0.0);
+  }
+  if (free && room) return std::min(*free, std::max(*room, 0.0));
+  return free ? free : room;
+}
+
+std::string describe(const RunSize& size) {
+  return fmt::format("about {} particles and {} of memory", count_text(size.particles), gib(size.bytes));
+}
+
+void check_run_size(const Model& c, const RunSize& size, std::optional<double> available) {
+  const std::string the_case =
+      fmt::format("the box {:g} x {:g} at d/dx = {:g} makes about {} particles", c.domain.width,
+                  c.domain.height, c.numerics.resolution, count_text(size.particles));
+  const double limit =
+      c.numerics.memory_limit > 0.0 ? c.numerics.memory_limit * bytes_per_gib : available.value_or(0.0);
+  if (limit > 0.0 && size.bytes > limit) {
+    const std::string against = c.numerics.memory_limit > 0.0
+                                    ? fmt::format("numerics.memory_limit = {:g} GiB", c.numerics.memory_limit)
+                                    : fmt::format("the {} this machine has available", gib(limit));
+    throw InputError(
+        fmt::format("{}, which need about {} of memory, more than {} (check domain.width, domain.height and "
+                    "numerics.resolution; numerics.memory_limit, in GiB, sets the limit)",
+                    the_case, gib(size.bytes), against));
+  }
+  if (size.particles > index_limit || size.matrix_entries > index_limit)
+    throw InputError(fmt::format(
+        "{} and a pressure matrix of about {} entries, more than isph's 32-bit indices hold (2,147,483,647) "
+        "(check domain.width, domain.height and numerics.resolution)",
+        the_case, count_text(size.matrix_entries)));
+}
+
+}  // namespace isph

@@ -1,0 +1,87 @@
+// The size of a run before its set-up (stepping/run_size.hpp): the particle count against the layouts
+// themselves, the memory against its measured form, and the refusals with their keys.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "isph/cases/case_file.hpp"
+#include "isph/core/errors.hpp"
+#include "isph/particles/layout.hpp"
+#include "isph/stepping/run_size.hpp"
+
+namespace isph {
+namespace {
+
+Model case_of(const std::string& file, std::vector<std::string> sets = {}) {
+  return read_case_file(std::string(ISPH_SOURCE_DIR "/cases/") + file, sets);
+}
+
+std::string refusal(const Model& c, std::optional<double> available) {
+  try {
+    check_run_size(c, estimate_run_size(c), available);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+// Within 3 % of the particles make_layout makes, for each layout (the rings, the lattice, body-fitted
+// layers about two disks and about a polygon).
+TEST(RunSize, TheParticleCountIsThatOfTheLayout) {
+  for (const Model& c : {case_of("paper/C100.toml", {"numerics.resolution=12"}),
+                         case_of("paper/C100.toml", {"numerics.resolution=9", "numerics.layout=lattice"}),
+                         case_of("examples/lattice_rest.toml"),
+                         case_of("examples/two_disks_drafting.toml", {"numerics.resolution=8"}),
+                         case_of("examples/settling_polygon.toml", {"numerics.resolution=8"})}) {
+    const double made = static_cast<double>(make_layout(c).size());
+    EXPECT_NEAR(layout_size_estimate(c) / made, 1.0, 0.03) << c.name << ": " << made << " made";
+  }
+}
+
+// The measured form (docs/decisions.md): 20 MiB a process and 1,900 B a particle with bicgstab-amg, and
+// 1,300 B a particle over the helpers' rows; within 10 % of the measured 807.6 MB of C100 at d/dx = 48 on
+// one rank and 1,105 MB on two.
+TEST(RunSize, TheMemoryFollowsTheMeasuredPeaks) {
+  const RunSize one =
+      estimate_run_size(case_of("paper/C100.toml", {"numerics.resolution=48", "numerics.ppe_ranks=1"}));
+  EXPECT_NEAR(one.bytes / (788680.0 * 1024.0), 1.0, 0.10);
+  const RunSize two = estimate_run_size(case_of("paper/C100.toml", {"numerics.resolution=48"}));
+  EXPECT_NEAR(two.bytes / ((793752.0 + 285488.0) * 1024.0), 1.0, 0.10);
+  const RunSize ilut = estimate_run_size(
+      case_of("paper/C100.toml", {"numerics.resolution=24", "numerics.ppe_solver=bicgstab-ilut"}));
+  EXPECT_NEAR(ilut.bytes / (632116.0 * 1024.0), 1.0, 0.10);
+}
+
+TEST(RunSize, ACaseBeyondTheMemoryAvailableIsRefusedWithTheEstimateAndTheKey) {
+  const Model c100 = case_of("paper/C100.toml");
+  EXPECT_EQ(refusal(c100, 1.0 * bytes_per_gib), "");
+  EXPECT_EQ(refusal(c100, std::nullopt), "") << "no limit where the memory available is unknown";
+  const std::string message = refusal(c100, 0.1 * bytes_per_gib);
+  for (const char* part : {"the box 8 x 24 at d/dx = 18 makes about 62,200 particles", "0.187 GiB",
+                           "more than the 0.1 GiB this machine has available", "numerics.memory_limit"})
+    EXPECT_NE(message.find(part), std::string::npos) << message;
+  // The key overrides what the machine has, both ways.
+  EXPECT_EQ(refusal(case_of("paper/C100.toml", {"numerics.memory_limit=1"}), 0.1 * bytes_per_gib), "");
+  EXPECT_NE(refusal(case_of("paper/C100.toml", {"numerics.memory_limit=0.1"}), 64.0 * bytes_per_gib)
+                .find("more than numerics.memory_limit = 0.1 GiB"),
+            std::string::npos);
+}
+
+// 32-bit indices: the particle ids, and the pressure matrix's entries (about pi (support/dx)^2 + 1 a row).
+TEST(RunSize, ACaseBeyondThe32BitIndicesIsRefusedWhateverTheMemory) {
+  const Model wide = case_of("paper/C100.toml", {"numerics.resolution=1000", "numerics.memory_limit=1e6"});
+  const RunSize size = estimate_run_size(wide);
+  EXPECT_NEAR(size.matrix_entries / size.particles, 3.14159265 * 9.0 + 1.0, 1e-6);  // quintic: 3 h, h = dx
+  EXPECT_NE(refusal(wide, std::nullopt).find("more than isph's 32-bit indices hold"), std::string::npos);
+}
+
+TEST(RunSize, CountsReadAsAPersonWritesThem) {
+  EXPECT_EQ(count_text(7.0), "7");
+  EXPECT_EQ(count_text(62208.0), "62,200");
+  EXPECT_EQ(count_text(993063.0), "993,000");
+  EXPECT_EQ(count_text(2.592e9), "2.59 billion");
+  EXPECT_EQ(gib(6.6e12), "6147 GiB");
+}
+
+}  // namespace
+}  // namespace isph
