@@ -15,6 +15,7 @@ namespace {
 
 constexpr double least_spacing = 0.7;  // in dx: the closest two points of the layout may be
 constexpr double keep_spacing = 0.75;  // in dx: a candidate this close to a kept point is dropped
+constexpr double lattice_share = 0.2;  // about the share of the work before the packing
 
 // The signed distance of x from a placed body across periodic sides; more than `reach` past its bounding
 // radius, only that lower bound.
@@ -63,7 +64,8 @@ class Candidates {
 }  // namespace
 
 std::vector<Vec2> body_fitted_positions(const Domain& domain, double dx, double support,
-                                        const std::vector<PlacedShape>& bodies) {
+                                        const std::vector<PlacedShape>& bodies,
+                                        const std::function<void(double)>& progress) {
   const int outer_count = std::max(1, static_cast<int>(std::ceil(support / dx - 1e-9)));
   const double zone = outer_count * dx;    // the layered zone about a body: phi < zone
   const double transition = support + dx;  // past the zone: the lattice points that are packed
@@ -100,7 +102,8 @@ std::vector<Vec2> body_fitted_positions(const Domain& domain, double dx, double 
   // The lattice outside the bodies: inside a layered zone only where it fills a gap, packed near the zones.
   const LatticeAxis ax = lattice_axis(domain.width, dx, domain.periodic_x());
   const LatticeAxis ay = lattice_axis(domain.height, dx, domain.periodic_y());
-  for (int j = 0; j < ay.count; ++j)
+  for (int j = 0; j < ay.count; ++j) {
+    if (progress) progress(lattice_share * j / ay.count);
     for (int i = 0; i < ax.count; ++i) {
       const Vec2 p{(i + 0.5) * ax.spacing, (j + 0.5) * ay.spacing};
       double nearest = std::numeric_limits<double>::infinity();
@@ -108,10 +111,13 @@ std::vector<Vec2> body_fitted_positions(const Domain& domain, double dx, double 
       if (nearest >= 0.5 * dx)
         candidates.take({p, nearest < reach ? fluid_point : held_point}, nearest < zone ? keep_spacing : 0.0);
     }
+  }
 
   Packing packing{dx, support / 3.0};  // the quintic of that support
   packing.fluid_clearance = 0.5 * dx;
-  pack(domain, bodies, packing, candidates.points());
+  pack(domain, bodies, packing, candidates.points(), [&](double share) {
+    if (progress) progress(lattice_share + (1.0 - lattice_share) * share);
+  });
 
   // Whatever the packing left too close to a point kept goes, the held points kept first.
   Candidates kept(domain, dx);

@@ -41,8 +41,9 @@ double radial_spacing(const Model& c) {
   return radius / rings_inside;
 }
 
+// The rings cover the disk about the centre that reaches the farthest corner: their work grows as r^2.
 template <class F>
-void each_ring_point(const Model& c, F&& add) {
+void each_ring_point(const Model& c, F&& add, const std::function<void(double)>& progress) {
   const double dx = c.dx(), dr = radial_spacing(c);
   const Vec2 centre =
       c.bodies.empty() ? Vec2{0.5 * c.domain.width, 0.5 * c.domain.height} : c.bodies[0].center;
@@ -52,6 +53,7 @@ void each_ring_point(const Model& c, F&& add) {
   for (int k = 1;; ++k) {
     const double r = (k - c.numerics.ring_offset) * dr;
     if (r > reach) break;
+    if (progress) progress((r / reach) * (r / reach));
     const int count = std::max(1, static_cast<int>(std::lround(2.0 * std::numbers::pi * r / dx)));
     for (int m = 0; m < count; ++m) {
       const double angle = 2.0 * std::numbers::pi * m / count;
@@ -61,11 +63,13 @@ void each_ring_point(const Model& c, F&& add) {
 }
 
 template <class F>
-void each_lattice_point(const Model& c, F&& add) {
+void each_lattice_point(const Model& c, F&& add, const std::function<void(double)>& progress) {
   const LatticeAxis ax = lattice_axis(c.domain.width, c.dx(), c.domain.periodic_x());
   const LatticeAxis ay = lattice_axis(c.domain.height, c.dx(), c.domain.periodic_y());
-  for (int j = 0; j < ay.count; ++j)
+  for (int j = 0; j < ay.count; ++j) {
+    if (progress) progress(static_cast<double>(j) / ay.count);
     for (int i = 0; i < ax.count; ++i) add(Vec2{(i + 0.5) * ax.spacing, (j + 0.5) * ay.spacing});
+  }
 }
 
 }  // namespace
@@ -82,7 +86,7 @@ double layout_size_estimate(const Model& c) {
   return std::floor(c.domain.width / dx + 1e-9) * std::floor(c.domain.height / spacing + 1e-9);
 }
 
-ParticleSet make_layout(const Model& c) {
+ParticleSet make_layout(const Model& c, const std::function<void(double)>& progress) {
   std::vector<Shape> shapes;
   for (std::size_t b = 0; b < c.bodies.size(); ++b) shapes.push_back(shape_of(c.bodies[b], b));
   std::vector<Vec2> positions;
@@ -90,15 +94,16 @@ ParticleSet make_layout(const Model& c) {
     if (clear_of_walls(c, p)) positions.push_back(p);
   };
   if (c.numerics.layout == Layout::rings) {
-    each_ring_point(c, add);
+    each_ring_point(c, add, progress);
   } else if (c.numerics.layout == Layout::lattice) {
-    each_lattice_point(c, add);
+    each_lattice_point(c, add, progress);
   } else {
     std::vector<PlacedShape> placed;
     for (std::size_t b = 0; b < c.bodies.size(); ++b)
       placed.push_back({&shapes[b], c.bodies[b].center, c.bodies[b].angle});
     // The packing measures psi with the quintic kernel of the case's h, whatever kernel the case uses.
-    positions = body_fitted_positions(c.domain, c.dx(), Kernel(KernelKind::quintic, c.h()).support(), placed);
+    positions = body_fitted_positions(c.domain, c.dx(), Kernel(KernelKind::quintic, c.h()).support(), placed,
+                                      progress);
   }
   ParticleSet particles;
   particles.resize(positions.size());

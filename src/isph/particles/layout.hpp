@@ -1,6 +1,8 @@
 #pragma once
 // Initial particle layouts (notes §2): concentric rings about the first body's centre, a square lattice, or
 // layers fitted to every body in a lattice (body_fitted.hpp).
+#include <functional>
+
 #include "isph/model/model.hpp"
 #include "isph/particles/particle_set.hpp"
 
@@ -9,7 +11,8 @@ namespace isph {
 // Fill `particles` with positions and phases (the body whose disk holds a particle owns it); fields other
 // than position, phase and id are zeroed. Rings: radii (k - ring_offset) dr, round(2 pi r / dx) particles
 // each from angle 0; both layouts keep at least dx/2 from every wall.
-ParticleSet make_layout(const Model& c);
+// `progress`, where given, hears the share of the work done (0 to 1) now and then.
+ParticleSet make_layout(const Model& c, const std::function<void(double)>& progress = {});
 
 // About how many particles make_layout makes (within a few per cent), without making them: one per dx^2
 // of the box (the rings: one per dx dr), in floating point, so that any box can be sized.

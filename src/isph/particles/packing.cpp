@@ -128,7 +128,7 @@ Tiers tiers(const Domain& domain, const std::vector<PackedPoint>& points, double
 }  // namespace
 
 void pack(const Domain& domain, const std::vector<PlacedShape>& bodies, const Packing& packing,
-          std::vector<PackedPoint>& points) {
+          std::vector<PackedPoint>& points, const std::function<void(double)>& progress) {
   const QuinticSpline kernel(packing.h);
   const double dx = packing.dx, support = kernel.support();
   const Tiers t = tiers(domain, points, support, dx);
@@ -144,6 +144,7 @@ void pack(const Domain& domain, const std::vector<PlacedShape>& bodies, const Pa
   cloud.rebuild(x, n_rows);
   std::vector<double> e(global.size(), 0.0);  // psi / psi_0 - 1, zero past the rows
   for (int it = 0; it < packing.iterations; ++it) {
+    if (progress) progress(static_cast<double>(it) / packing.iterations);
     for_each_particle(n_rows, [&](std::size_t i) {
       double psi = w_0;
       cloud.for_each_neighbour(i, [&](std::int32_t, Vec2 rij) {

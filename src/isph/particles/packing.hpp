@@ -2,6 +2,7 @@
 // Particle packing for an initial layout: the free points moved down the gradient of the spread of the number
 // density about the square lattice's (the packing of Colagrossi et al. 2012, with a background pressure as
 // in the shifting of Lind et al. 2012), the other points held, walls mirrored and periodic sides wrapped.
+#include <functional>
 #include <vector>
 
 #include "isph/model/boundary.hpp"
@@ -27,8 +28,8 @@ struct PackedPoint {
 };
 
 // Move the points that are not held; the held ones only push. Free points stay dx/2 from every wall and
-// inside [0, L) along periodic axes.
+// inside [0, L) along periodic axes. `progress`, where given, hears the share of the iterations done.
 void pack(const Domain& domain, const std::vector<PlacedShape>& bodies, const Packing& packing,
-          std::vector<PackedPoint>& points);
+          std::vector<PackedPoint>& points, const std::function<void(double)>& progress = {});
 
 }  // namespace isph

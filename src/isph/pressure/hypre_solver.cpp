@@ -5,12 +5,15 @@
 
 #ifdef ISPH_HAVE_HYPRE
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <optional>
 
 #include "isph/core/parallel.hpp"
+#include "isph/core/step_progress.hpp"
 #include "isph/pressure/hypre_system.hpp"
 #include "isph/pressure/solver_ranks.hpp"
 
@@ -25,7 +28,11 @@ class HypreBiCGSTAB final : public LinearSolver {
     ensure_mpi();
     if (ranks > 1) {
       std::string failure;
-      ranks_ = SolverRanks::spawn(ranks, failure);
+      {
+        StepProgress step(
+            fmt::format("starting {} helper rank{} of the pressure solve", ranks - 1, ranks > 2 ? "s" : ""));
+        ranks_ = SolverRanks::spawn(ranks, failure);
+      }
       if (!ranks_)
         std::fprintf(stderr,
                      "isph: numerics.ppe_ranks = %d: the helper ranks did not start (%s); the pressure "

@@ -7,10 +7,12 @@
 #include "isph/core/errors.hpp"
 #include "isph/core/expression.hpp"
 #include "isph/core/parallel.hpp"
+#include "isph/core/step_progress.hpp"
 #include "isph/core/timer.hpp"
 #include "isph/operators/viscous.hpp"
 #include "isph/particles/layout.hpp"
 #include "isph/phases/blending.hpp"
+#include "isph/stepping/run_size.hpp"
 #include "isph/stepping/shifting.hpp"
 #include "isph/stepping/time_step.hpp"
 
@@ -49,7 +51,11 @@ Simulation::Simulation(Model model)
   if (colour_kernel_.support() > kernel_.support() + 1e-12)
     throw InputError("numerics.colour_kernel: its support must not exceed that of numerics.kernel");
   auto& particles = state_.particles;
-  particles = make_layout(model_);
+  {
+    StepProgress step("laying out about " + count_text(layout_size_estimate(model_)) + " particles");
+    particles = make_layout(model_, step.reporter());
+  }
+  const StepProgress rest("setting up the bodies and the workspace");
   const std::size_t n = particles.size();
   state_.bodies.resize(model_.bodies.size());
   motions_.resize(state_.bodies.size());
