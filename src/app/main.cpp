@@ -6,11 +6,13 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
 #include "isph/cases/case_file.hpp"
 #include "isph/core/errors.hpp"
+#include "isph/output/output_directory.hpp"
 #include "isph/stepping/run.hpp"
 #include "isph/stepping/run_size.hpp"
 
@@ -50,6 +52,9 @@ void print_summary(const isph::RunSummary& s, const isph::Model& c, const std::f
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG and the run says so, instead of the signal
+  // ending it without a word.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"isph: incompressible SPH for rigid bodies settling in a viscous fluid"};
   app.require_subcommand(1);
   app.footer("Case-file keys (see docs/case-file.md):\n" + isph::describe_keys());
@@ -91,6 +96,7 @@ int main(int argc, char** argv) {
     options.directory =
         out_dir.empty() ? std::filesystem::path("results") / c.name : std::filesystem::path(out_dir);
     options.progress = isatty(STDERR_FILENO) != 0;
+    isph::prepare_output_directory(options.directory);
     const isph::RunSummary s = isph::run_case(c, options);
     print_summary(s, c, options.directory);
     return 0;

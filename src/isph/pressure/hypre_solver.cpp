@@ -6,12 +6,14 @@
 #ifdef ISPH_HAVE_HYPRE
 
 #include <fmt/format.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <optional>
 
+#include "isph/core/errors.hpp"
 #include "isph/core/parallel.hpp"
 #include "isph/core/step_progress.hpp"
 #include "isph/pressure/hypre_system.hpp"
@@ -21,10 +23,24 @@ namespace isph {
 
 namespace {
 
+// Open MPI's start (its PMIx store) makes files of about 4 MiB, and under a smaller file-size limit
+// (ulimit -f) MPI_Init aborts the process with a page of PMIx errors: say so first, and what to do.
+void refuse_small_file_size_limit() {
+  constexpr rlim_t needed = 8 << 20;  // twice what it was seen to need, to spare
+  rlimit limit{};
+  if (getrlimit(RLIMIT_FSIZE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY || limit.rlim_cur >= needed)
+    return;
+  throw InputError(fmt::format(
+      "numerics.ppe_solver = \"bicgstab-amg\": MPI cannot start under a file-size limit of {} KiB (ulimit "
+      "-f); raise it to {} KiB or more, or choose numerics.ppe_solver = \"bicgstab-ilut\"",
+      limit.rlim_cur / 1024, needed / 1024));
+}
+
 class HypreBiCGSTAB final : public LinearSolver {
  public:
   HypreBiCGSTAB(double tolerance, int max_iterations, int reuse, int ranks)
       : tolerance_(tolerance), max_iterations_(max_iterations), max_reuse_(reuse) {
+    refuse_small_file_size_limit();
     ensure_mpi();
     if (ranks > 1) {
       std::string failure;
