@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,12 +16,14 @@
 #include "isph/cases/case_file.hpp"
 #include "isph/core/errors.hpp"
 #include "isph/core/stop_request.hpp"
+#include "isph/output/output_directory.hpp"
 #include "isph/restart/resume.hpp"
 #include "isph/run/run.hpp"
+#include "isph/stepping/run_size.hpp"
 
 namespace {
 
-constexpr int exit_input = 2, exit_numerical = 3;
+constexpr int exit_input = isph::exit_status_input, exit_numerical = isph::exit_status_numerical;
 
 std::string optional_number(const std::optional<double>& v, const char* format) {
   return v ? fmt::format(fmt::runtime(format), *v) : std::string("never");
@@ -56,6 +59,9 @@ void print_summary(const isph::RunSummary& s, const isph::Model& c, const std::f
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG and the run says so, instead of the signal
+  // ending it without a word.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"isph: incompressible SPH for rigid bodies settling in a viscous fluid"};
   app.require_subcommand(1);
   app.footer("Case-file keys (see docs/case-file.md):\n" + isph::describe_keys());
@@ -100,18 +106,26 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "isph: resuming from %s (step %lld, t = %.6g)\n", point.file.c_str(),
                    static_cast<long long>(point.checkpoint.state.step), point.checkpoint.state.time);
       options.directory = run_dir;
+      isph::prepare_output_directory(options.directory);
       const isph::RunSummary s = isph::resume_case(point.model, options, std::move(point.checkpoint));
       print_summary(s, point.model, options.directory);
       return s.signal ? 128 + s.signal : 0;
     }
     const isph::Model c = isph::read_case_file(case_path, overrides);
+    // Both refuse a case too large for this machine: check is where a typo in the box should show.
+    const isph::RunSize size = isph::estimate_run_size(c);
+    const std::optional<double> available = isph::available_memory();
+    isph::check_run_size(c, size, available);
     if (check->parsed()) {
-      fmt::print("{}: valid ({} bod{}, d/dx = {:g}, end_time = {:g})\n", case_path, c.bodies.size(),
-                 c.bodies.size() == 1 ? "y" : "ies", c.numerics.resolution, c.numerics.end_time);
+      fmt::print("{}: valid ({} bod{}, d/dx = {:g}, end_time = {:g}); {}{}\n", case_path, c.bodies.size(),
+                 c.bodies.size() == 1 ? "y" : "ies", c.numerics.resolution, c.numerics.end_time,
+                 isph::describe(size),
+                 available ? fmt::format(" ({} available)", isph::gib(*available)) : std::string());
       return 0;
     }
     options.directory =
         out_dir.empty() ? std::filesystem::path("results") / c.name : std::filesystem::path(out_dir);
+    isph::prepare_output_directory(options.directory);
     std::ifstream text(case_path, std::ios::binary);
     options.case_text.assign(std::istreambuf_iterator<char>(text), {});
     options.overrides = overrides;

@@ -5,11 +5,17 @@
 
 #ifdef ISPH_HAVE_HYPRE
 
+#include <fmt/format.h>
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
+#include "isph/core/errors.hpp"
 #include "isph/core/parallel.hpp"
+#include "isph/core/step_progress.hpp"
 #include "isph/pressure/hypre_system.hpp"
 #include "isph/pressure/solver_ranks.hpp"
 
@@ -17,14 +23,32 @@ namespace isph {
 
 namespace {
 
+// Open MPI's start (its PMIx store) makes files of about 4 MiB, and under a smaller file-size limit
+// (ulimit -f) MPI_Init aborts the process with a page of PMIx errors: say so first, and what to do.
+void refuse_small_file_size_limit() {
+  constexpr rlim_t needed = 8 << 20;  // twice what it was seen to need, to spare
+  rlimit limit{};
+  if (getrlimit(RLIMIT_FSIZE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY || limit.rlim_cur >= needed)
+    return;
+  throw InputError(fmt::format(
+      "numerics.ppe_solver = \"bicgstab-amg\": MPI cannot start under a file-size limit of {} KiB (ulimit "
+      "-f); raise it to {} KiB or more, or choose numerics.ppe_solver = \"bicgstab-ilut\"",
+      limit.rlim_cur / 1024, needed / 1024));
+}
+
 class HypreBiCGSTAB final : public LinearSolver {
  public:
   HypreBiCGSTAB(double tolerance, int max_iterations, int reuse, int ranks)
       : tolerance_(tolerance), max_iterations_(max_iterations), max_reuse_(reuse) {
+    refuse_small_file_size_limit();
     ensure_mpi();
     if (ranks > 1) {
       std::string failure;
-      ranks_ = SolverRanks::spawn(ranks, failure);
+      {
+        StepProgress step(
+            fmt::format("starting {} helper rank{} of the pressure solve", ranks - 1, ranks > 2 ? "s" : ""));
+        ranks_ = SolverRanks::spawn(ranks, failure);
+      }
       if (!ranks_)
         std::fprintf(stderr,
                      "isph: numerics.ppe_ranks = %d: the helper ranks did not start (%s); the pressure "
@@ -45,7 +69,9 @@ class HypreBiCGSTAB final : public LinearSolver {
                                               ranks_ ? ranks_->first_row(1, n) : n);
       size_ = n;
     }
+    std::optional<HelperWatchdog::Solve> watched;  // from the first message to a helper to the last
     if (ranks_) {
+      watched.emplace(ranks_->watchdog(), n);
       release_idle_threads();
       ranks_->send_rows(A, b);
     }

@@ -8,10 +8,12 @@
 #include "isph/core/errors.hpp"
 #include "isph/core/expression.hpp"
 #include "isph/core/parallel.hpp"
+#include "isph/core/step_progress.hpp"
 #include "isph/core/timer.hpp"
 #include "isph/operators/viscous.hpp"
 #include "isph/particles/layout.hpp"
 #include "isph/phases/blending.hpp"
+#include "isph/stepping/run_size.hpp"
 #include "isph/stepping/shifting.hpp"
 #include "isph/stepping/time_step.hpp"
 
@@ -61,9 +63,13 @@ Simulation::Simulation(Model model, std::optional<State> resumed)
                                    model_.bodies.size()));
     state_ = std::move(*resumed);
   } else {
-    particles = make_layout(model_);
+    {
+      StepProgress step("laying out about " + count_text(layout_size_estimate(model_)) + " particles");
+      particles = make_layout(model_, step.reporter());
+    }
     state_.bodies.resize(model_.bodies.size());
   }
+  const StepProgress rest("setting up the bodies and the workspace");
   const std::size_t n = particles.size();
   motions_.resize(state_.bodies.size());
   collect_members(particles, state_.bodies);
