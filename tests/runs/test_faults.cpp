@@ -325,17 +325,10 @@ TEST_F(OutputFaults, AFileSizeLimitMidRunEndsTheRunAndKeepsTheHistory) {
   std::printf("%s\n", lines[0].c_str());
   EXPECT_LE(fs::file_size(out / "history.csv"), limit);
   EXPECT_GE(history_rows(out / "history.csv"), 10u);
-  // KNOWN TO FAIL until CsvFile writes each row with one write() and truncates a short one back (the lead's
-  // rewrite of src/isph/output/csv_file.cpp): today the row that meets the limit stays half-written.
-  // Then drop the "DISABLED_" of the test below, which checks the last row whole.
-  const Csv history = read_csv(out / "history.csv");
-  ASSERT_GE(history.rows.size(), 1u);
-  Csv whole = history;
-  whole.rows.pop_back();  // all but the last row
-  EXPECT_TRUE(history_rows_finite(whole));
+  EXPECT_NE(lines[0].find("File too large"), std::string::npos) << "the cause, named: " << r;
 }
 
-TEST_F(OutputFaults, DISABLED_AFileSizeLimitMidRunLeavesNoHalfRow) {
+TEST_F(OutputFaults, AFileSizeLimitMidRunLeavesNoHalfRow) {
   const fs::path out = scratch_ / "out";
   Started run(quiet_run_args(
                   c100(), out,

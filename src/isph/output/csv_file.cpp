@@ -83,14 +83,17 @@ CsvFile::~CsvFile() {
 }
 
 void CsvFile::write(std::string_view lines) {
-  const ssize_t written = ::write(fd_, lines.data(), lines.size());
-  if (written == static_cast<ssize_t>(lines.size())) {
-    size_ += lines.size();
-    return;
+  std::size_t done = 0;
+  while (done < lines.size()) {  // a short write is retried; the one after it says why
+    const ssize_t written = ::write(fd_, lines.data() + done, lines.size() - done);
+    if (written <= 0) {
+      const std::string cause = written < 0 ? std::strerror(errno) : "nothing written";
+      if (done > 0 && ::ftruncate(fd_, static_cast<off_t>(size_)) == 0) ::lseek(fd_, 0, SEEK_END);
+      throw std::runtime_error(fmt::format("cannot write to {} file '{}': {}", what_, path_.string(), cause));
+    }
+    done += static_cast<std::size_t>(written);
   }
-  const std::string cause = written < 0 ? std::strerror(errno) : "the disk or the file-size limit is full";
-  if (written > 0 && ::ftruncate(fd_, static_cast<off_t>(size_)) == 0) ::lseek(fd_, 0, SEEK_END);
-  throw std::runtime_error(fmt::format("cannot write to {} file '{}': {}", what_, path_.string(), cause));
+  size_ += lines.size();
 }
 
 }  // namespace isph

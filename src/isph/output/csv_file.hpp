@@ -44,8 +44,9 @@ class CsvFile {
   CsvFile(const CsvFile&) = delete;
   CsvFile& operator=(const CsvFile&) = delete;
 
-  // Writes text (whole lines, each ending in '\n') with one write(2); on failure (a full disk, a file-size
-  // limit) the file is cut back to the lines before and std::runtime_error names the path and the cause.
+  // Writes text (whole lines, each ending in '\n') with one write(2), retried for what a short one left;
+  // on failure (a full disk, a file-size limit) the file is cut back to the lines before and
+  // std::runtime_error names the path and the cause.
   void write(std::string_view lines);
   const std::filesystem::path& path() const { return path_; }
   std::uintmax_t size() const { return size_; }  // bytes of whole lines so far: what a checkpoint records

@@ -88,17 +88,22 @@ class Writer {
     static_assert(sizeof(Vec2) == 2 * sizeof(double), "Vec2 is two doubles");
     array(where, name, reinterpret_cast<const double*>(v.data()), v.size(), 2);
   }
+  // A list of texts as one fixed-length string, each ended by a line break: read as it stands by h5dump,
+  // and kept out of HDF5's global heap (where variable-length strings live, and which crafted files
+  // crash). A text must hold no line break (case values and --set arguments hold none).
   void strings(hid_t where, const char* name, const std::vector<std::string>& v) {
-    std::vector<const char*> pointers;
-    for (const auto& s : v) pointers.push_back(s.c_str());
-    const hsize_t dims[1] = {v.size()};
+    std::string text;
+    for (const auto& s : v) {
+      check(s.find('\n') == std::string::npos, name);
+      text += s + '\n';
+    }
+    if (text.empty()) text.push_back('\0');
     Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(type, H5T_VARIABLE);
-    H5Tset_cset(type, H5T_CSET_UTF8);
-    Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
+    H5Tset_size(type, text.size());
+    H5Tset_strpad(type, H5T_STR_NULLPAD);
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
     Handle set(H5Dcreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
-    check(set.valid() && (v.empty() || H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()) >= 0),
-          name);
+    check(set.valid() && H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()) >= 0, name);
   }
   template <class T>
   void attribute(hid_t where, const char* name, T value) {
@@ -231,21 +236,17 @@ class Reader {
     if (!has(where, name)) refuse(fmt::format("it has no '{}'", name));
     Handle set(H5Dopen2(where, name, H5P_DEFAULT), H5Dclose);
     Handle space(H5Dget_space(set), H5Sclose);
-    Handle stored(H5Dget_type(set), H5Tclose);
-    hsize_t dims[1] = {0};
-    if (!set.valid() || H5Sget_simple_extent_ndims(space) != 1 || H5Tget_class(stored) != H5T_STRING ||
-        H5Tis_variable_str(stored) <= 0)
-      refuse(fmt::format("'{}' is not a list of strings", name));
-    H5Sget_simple_extent_dims(space, dims, nullptr);
-    std::vector<char*> pointers(dims[0], nullptr);
-    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(type, H5T_VARIABLE);
-    H5Tset_cset(type, H5T_CSET_UTF8);
-    if (!pointers.empty() && H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()) < 0)
+    Handle type(H5Dget_type(set), H5Tclose);
+    if (!set.valid() || H5Tget_class(type) != H5T_STRING || H5Tis_variable_str(type) != 0 ||
+        H5Sget_simple_extent_npoints(space) != 1)
+      refuse(fmt::format("'{}' is not a text", name));
+    std::string text(H5Tget_size(type), '\0');
+    if (text.empty() || H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()) < 0)
       refuse(fmt::format("'{}' cannot be read", name));
+    text.resize(std::strlen(text.c_str()));
     std::vector<std::string> v;
-    for (char* p : pointers) v.emplace_back(p ? p : "");
-    if (!pointers.empty()) H5Dvlen_reclaim(type, space, H5P_DEFAULT, pointers.data());
+    for (std::size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos; start = end + 1)
+      v.push_back(text.substr(start, end - start));
     return v;
   }
   template <class T>

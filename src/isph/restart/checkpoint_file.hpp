@@ -5,8 +5,8 @@
 //     bytes and the zlib CRC-32 of every byte after the block, each on its own line; all are checked
 //     before HDF5 is given the file, so that a truncated or damaged file is refused, never parsed;
 //   attributes of /: format, case_name, time, step, pinned_id;
-//   /case/keys, /case/values: the case as run (cases/case_file.hpp model_listing); /case/overrides: the
-//     --set of the run and of its resumes;
+//   /case/keys, /case/values: the case as run (cases/case_file.hpp model_listing), /case/overrides: the
+//     --set of the run and of its resumes, each a fixed-length text of one line per entry;
 //   /particles/<field>: every ParticleSet field (Vec2 fields n x 2);
 //   /bodies/state: one row (x, y, u, v, theta, omega) per body;
 //   /solver/row_start, column, value, solves_on_hierarchy, fresh_iterations: the pressure solver's memory;

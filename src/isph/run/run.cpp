@@ -86,6 +86,7 @@ class RunLoop {
       sim_->restore_solver(from->solver);
     } else {
       overrides_ = options_.overrides;
+      std::filesystem::remove(options_.directory / "summary.json");  // an earlier run's, if any
       if (!options_.case_text.empty())
         write_file_atomically(options_.directory / "case.toml", options_.case_text);
       sim_ = std::make_unique<Simulation>(c_);
