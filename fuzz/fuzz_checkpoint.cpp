@@ -1,12 +1,15 @@
-// Fuzz target: a checkpoint file (restart/checkpoint_file.hpp), read back as `isph resume` reads one.
-// Refusing it with an InputError is the reader's job; any other exception, a crash, a leak or a hang is a
-// finding. The first byte chooses what is fuzzed: even, the file as it comes (the seal of its user block
-// must hold, so damaged bytes are refused before HDF5 sees them); odd, the rest sealed anew first, so that
-// the mutations reach HDF5's reading and isph's checks of what it holds.
+// Fuzz target: a checkpoint file (restart/checkpoint_file.hpp), read back as `isph resume` reads one: the
+// first byte is dropped and the rest is the file. Refusing it with an InputError is the reader's job; any
+// other exception, a crash, a leak or a hang is a finding. A damaged file meets the seal of its user block
+// (length and CRC-32) before HDF5 is given it, so this is what a real damaged checkpoint goes through.
+// With ISPH_FUZZ_RESEAL=1 in the environment, inputs whose first byte is odd are sealed anew first, so that
+// the mutations reach HDF5 itself: a crafted file, outside what the seal guards against, which found two
+// faults inside Debian's libhdf5 (docs/testing.md).
 #include <unistd.h>
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -17,7 +20,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
-  if (data[0] % 2 == 1) isph::seal_checkpoint(bytes);
+  static const bool reseal = std::getenv("ISPH_FUZZ_RESEAL") != nullptr;
+  if (reseal && data[0] % 2 == 1) isph::seal_checkpoint(bytes);
   const auto file = std::filesystem::temp_directory_path() /
                     ("isph_fuzz_checkpoint_" + std::to_string(::getpid()) + ".h5");
   std::ofstream(file, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
