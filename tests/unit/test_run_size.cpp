@@ -8,6 +8,7 @@
 #include "isph/core/errors.hpp"
 #include "isph/particles/layout.hpp"
 #include "isph/stepping/run_size.hpp"
+#include "isph/stepping/simulation.hpp"
 
 namespace isph {
 namespace {
@@ -85,3 +86,18 @@ TEST(RunSize, CountsReadAsAPersonWritesThem) {
 
 }  // namespace
 }  // namespace isph
+
+// Found by make fuzz-runs: a box smaller than one spacing (couette.toml with domain.height = 1e-12) passed
+// the checks, laid out no particle and crashed the set-up; it is refused naming the keys.
+TEST(RunSize, ABoxSmallerThanOneSpacingIsRefused) {
+  const isph::Model c = isph::read_case_string(
+      "[domain]\nwidth = 0.7\nheight = 1e-12\n[boundaries]\nleft = \"periodic\"\nright = \"periodic\"\n"
+      "[numerics]\nresolution = 40\nlayout = \"lattice\"\n",
+      {}, "zero_height");
+  try {
+    isph::Simulation sim(c);
+    FAIL() << "a box without a particle was accepted";
+  } catch (const isph::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("domain.height"), std::string::npos) << e.what();
+  }
+}

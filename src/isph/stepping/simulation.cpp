@@ -67,6 +67,10 @@ Simulation::Simulation(Model model, std::optional<State> resumed)
       StepProgress step("laying out about " + count_text(layout_size_estimate(model_)) + " particles");
       particles = make_layout(model_, step.reporter());
     }
+    if (particles.size() == 0)
+      throw InputError(fmt::format("the layout holds no particle: the box {} x {} is smaller than the spacing "
+                                   "dx = {:g} (domain.width, domain.height, numerics.resolution)",
+                                   model_.domain.width, model_.domain.height, model_.dx()));
     state_.bodies.resize(model_.bodies.size());
   }
   const StepProgress rest("setting up the bodies and the workspace");
