@@ -237,13 +237,9 @@ class Reader {
     Handle set(H5Dopen2(where, name, H5P_DEFAULT), H5Dclose);
     Handle space(H5Dget_space(set), H5Sclose);
     Handle type(H5Dget_type(set), H5Tclose);
-    if (!set.valid() || H5Tget_class(type) != H5T_STRING || H5Tis_variable_str(type) != 0 ||
-        H5Sget_simple_extent_npoints(space) != 1)
-      refuse(fmt::format("'{}' is not a text", name));
-    std::string text(H5Tget_size(type), '\0');
-    if (text.empty() || H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()) < 0)
-      refuse(fmt::format("'{}' cannot be read", name));
-    text.resize(std::strlen(text.c_str()));
+    const std::string text = fixed_text(set.valid(), type, space, fmt::format("'{}'", name), [&](char* buffer) {
+      return H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
+    });
     std::vector<std::string> v;
     for (std::size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos; start = end + 1)
       v.push_back(text.substr(start, end - start));
@@ -267,13 +263,20 @@ class Reader {
     Handle a(H5Aopen(where, name, H5P_DEFAULT), H5Aclose);
     Handle space(H5Aget_space(a), H5Sclose);
     Handle type(H5Aget_type(a), H5Tclose);
-    if (!a.valid() || H5Tget_class(type) != H5T_STRING || H5Tis_variable_str(type) != 0 ||
+    return fixed_text(a.valid(), type, space, fmt::format("attribute '{}'", name),
+                      [&](char* buffer) { return H5Aread(a, type, buffer); });
+  }
+  // One fixed-length text (a dataset's or an attribute's, as `read` reads it into a buffer), up to its
+  // first NUL; refused, as `what`, unless it is one.
+  template <class Read>
+  std::string fixed_text(bool valid, hid_t type, hid_t space, const std::string& what, Read&& read) const {
+    if (!valid || H5Tget_class(type) != H5T_STRING || H5Tis_variable_str(type) != 0 ||
         H5Sget_simple_extent_npoints(space) != 1)
-      refuse(fmt::format("attribute '{}' is not a text", name));
-    std::string value(H5Tget_size(type), '\0');
-    if (H5Aread(a, type, value.data()) < 0) refuse(fmt::format("attribute '{}' cannot be read", name));
-    value.resize(std::strlen(value.c_str()));
-    return value;
+      refuse(what + " is not a text");
+    std::string text(H5Tget_size(type), '\0');
+    if (text.empty() || read(text.data()) < 0) refuse(what + " cannot be read");
+    text.resize(std::strlen(text.c_str()));
+    return text;
   }
   hid_t group(hid_t where, const char* name) {
     if (!has(where, name)) refuse(fmt::format("it has no group '{}'", name));
