@@ -13,7 +13,7 @@
 // damps it by 1 / (1 + s mu k^2) -- the exact value of the implicit update, at any dt -- away from the side
 // walls, where no-slip adds a layer of width sqrt(s mu). A particle-scale noise far beyond the explicit
 // limit (s mu / h^2 = 50 where the limit is about 0.125) is amplified by forward Euler and not by backward
-// Euler (it grows nowhere but in the nested form's wall band, by the bound below).
+// Euler, the wall band included.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -43,8 +43,9 @@ double max_norm(const std::vector<Vec2>& u, const std::vector<std::size_t>& at) 
 
 // V(u) of the given form at every particle of the cloud.
 std::vector<Vec2> viscous_term(const test::Cloud& cloud, ViscousOperator form, const std::vector<Vec2>& u,
-                               const std::vector<double>& mu) {
-  const ViscousTerm term{form, Blending::harmonic, eta2(cloud)};
+                               const std::vector<double>& mu, WallBand band = WallBand::pairwise) {
+  ViscousTerm term{form, Blending::harmonic, eta2(cloud), band};
+  term.find_wall_band(cloud.nb());
   std::vector<Mat2> G(cloud.size());
   std::vector<Vec2> out(cloud.size());
   term.apply(cloud.nb(), cloud.correction, u, mu, G, out);
@@ -89,45 +90,65 @@ TEST(NestedViscousTerm, LinearVelocityWithLinearViscosityOnRings) {
   EXPECT_LT(worst, 1e-9);
 }
 
-// The spectrum of V on a small cloud, V assembled column by column (mu = 1). The pairwise form is
-// dissipative: every eigenvalue has Re < 0. The nested form is not: it has growing modes (Re lambda > 0),
-// and they live in the band next to the mirrored walls -- the wall instability of small explicit steps
-// (docs/validation.md) and the bound on the implicit step of C100A.
+// The spectrum of V on a small cloud, V assembled column by column: V(e_c) - V(0), the linear part (a
+// moving wall makes V affine). The pairwise form is dissipative: every eigenvalue has Re < 0. The nested
+// form up to the walls is not: it has growing modes (Re lambda > 0), and they live in the band next to the
+// mirrored walls -- the wall instability of small explicit steps (docs/validation.md). With the wall band
+// in the pairwise form (the default) no mode grows, for every kind of wall.
 struct Spectrum {
-  double max_real = 0.0;             // times h^2 / mu
+  double max_real = 0.0;        // times h^2 / mu
   double min_wall_share = 1.0;  // of the modes growing faster than 0.05 mu / h^2: energy within a support of a wall
-  int growing = 0;  // Re lambda h^2 / mu > 1e-3
+  int growing = 0;              // Re lambda h^2 / mu > 1e-3
 };
 
+// The walls of the spectrum's 2 x 2 box: all four still, the top one moving, all four slip, or a channel
+// periodic in x (on the body-fitted layout: rings do not tile a periodic side).
+enum class Walls { still, moving, slip, channel };
+
+Domain walled_box(Walls walls) {
+  Domain d{2.0, 2.0};
+  for (Side& side : d.sides) side.kind = walls == Walls::slip ? SideKind::slip : SideKind::wall;
+  if (walls == Walls::moving) d.sides[top_side].velocity = {1.0, 0.0};
+  if (walls == Walls::channel) d.sides[left_side].kind = d.sides[right_side].kind = SideKind::periodic;
+  return d;
+}
+
 // with_modes: also the eigenvectors, for the wall share (the costly part, slow in a sanitizer build).
-Spectrum spectrum(ViscousOperator form, double det_min, bool with_modes) {
-  const double box = 2.0, res = 8.0, h = 1.0 / res;
-  const test::Cloud cloud(
-      test::layout_positions(test::box_case(box, box, res, Layout::rings, test::disk({1.0, 1.0}, 1.0))), box,
-      box, h, KernelKind::quintic, det_min);
+// disk_mu: the viscosity of the particles within the central disk (the rest have 1). The paper's ring layout
+// unless the layout is given.
+Spectrum spectrum(ViscousOperator form, WallBand band, double det_min, bool with_modes, Walls walls = Walls::still,
+                  double disk_mu = 1.0, Layout layout = Layout::rings) {
+  const double res = 8.0, h = 1.0 / res;
+  Model m = test::box_case(2.0, 2.0, res, layout, test::disk({1.0, 1.0}, 1.0));
+  m.domain = walled_box(walls);
+  const test::Cloud cloud(test::layout_positions(m), m.domain, h, KernelKind::quintic, det_min);
   const std::size_t n = cloud.size();
-  const std::vector<double> mu(n, 1.0);
+  std::vector<double> mu(n, 1.0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (norm(cloud.points.position[i] - Vec2{1.0, 1.0}) < 0.5) mu[i] = disk_mu;
   Eigen::MatrixXd A(2 * n, 2 * n);
   std::vector<Vec2> u(n);
+  const auto V0 = viscous_term(cloud, form, u, mu, band);
   for (std::size_t c = 0; c < 2 * n; ++c) {
     std::fill(u.begin(), u.end(), Vec2{});
     (c % 2 == 0 ? u[c / 2].x : u[c / 2].y) = 1.0;
-    const auto V = viscous_term(cloud, form, u, mu);
+    const auto V = viscous_term(cloud, form, u, mu, band);
     for (std::size_t r = 0; r < n; ++r) {
-      A(2 * r, c) = V[r].x;
-      A(2 * r + 1, c) = V[r].y;
+      A(2 * r, c) = V[r].x - V0[r].x;
+      A(2 * r + 1, c) = V[r].y - V0[r].y;
     }
   }
+  const double scale = h * h / disk_mu;  // eigenvalues in units of the largest mu / h^2
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(A, with_modes);
   const Eigen::VectorXcd lambda = solver.eigenvalues();
   const Eigen::MatrixXcd vectors = with_modes ? solver.eigenvectors() : Eigen::MatrixXcd();
   Spectrum s;
   s.max_real = -1e300;
   for (Eigen::Index k = 0; k < lambda.size(); ++k) {
-    s.max_real = std::max(s.max_real, lambda[k].real() * h * h);
-    if (lambda[k].real() * h * h < 1e-3) continue;  // above rounding: a growing mode
+    s.max_real = std::max(s.max_real, lambda[k].real() * scale);
+    if (lambda[k].real() * scale < 1e-3) continue;  // above rounding: a growing mode
     ++s.growing;
-    if (!with_modes || lambda[k].real() * h * h < 0.05) continue;  // the share: on the modes that matter
+    if (!with_modes || lambda[k].real() * scale < 0.05) continue;  // the share: on the modes that matter
     double total = 0.0, wall = 0.0;
     for (std::size_t r = 0; r < n; ++r) {
       const double e = std::norm(vectors(2 * r, k)) + std::norm(vectors(2 * r + 1, k));
@@ -140,23 +161,62 @@ Spectrum spectrum(ViscousOperator form, double det_min, bool with_modes) {
 }
 
 TEST(ViscousSpectrum, PairwiseFormIsDissipative) {
-  const Spectrum s = spectrum(ViscousOperator::pairwise, kDetMin, false);
+  const Spectrum s = spectrum(ViscousOperator::pairwise, WallBand::pairwise, kDetMin, false);
   std::cout << "pairwise: max Re lambda h^2 / mu = " << s.max_real << "\n";
   EXPECT_LT(s.max_real, 0.0);
 }
 
-TEST(ViscousSpectrum, NestedFormGrowsOnlyInTheWallBand) {
-  const Spectrum s = spectrum(ViscousOperator::nested, kDetMin, true);
-  std::cout << "nested: max Re lambda h^2 / mu = " << s.max_real << ", " << s.growing
+// The defect the wall band removes, kept as the record of why (numerics.viscous_wall_band = "nested").
+TEST(ViscousSpectrum, NestedFormUpToTheWallsGrowsInTheWallBand) {
+  const Spectrum s = spectrum(ViscousOperator::nested, WallBand::nested, kDetMin, true);
+  std::cout << "nested up to the walls: max Re lambda h^2 / mu = " << s.max_real << ", " << s.growing
             << " growing modes, the least wall-bound with " << s.min_wall_share << " of its energy in the band\n";
-  EXPECT_GT(s.growing, 0);          // the defect this documents; a fix of the wall treatment should flip it
-  EXPECT_LT(s.max_real, 0.5);       // measured 0.29
+  EXPECT_GT(s.growing, 0);
+  EXPECT_LT(s.max_real, 0.5);  // measured 0.29
   EXPECT_GT(s.min_wall_share, 0.9);
-  // The default guard (0.6) against the notes' 0.05: the reason for the default (docs/decisions.md).
-  const Spectrum loose = spectrum(ViscousOperator::nested, 0.05, false);
-  std::cout << "nested with det_min = 0.05: max Re lambda h^2 / mu = " << loose.max_real << "\n";
+  // The guard 0.6 against the notes' 0.05: the reason for that default while the band was nested.
+  const Spectrum loose = spectrum(ViscousOperator::nested, WallBand::nested, 0.05, false);
+  std::cout << "nested up to the walls with det_min = 0.05: max Re lambda h^2 / mu = " << loose.max_real << "\n";
   EXPECT_LT(s.max_real, 0.6 * loose.max_real);  // measured 0.29 against 0.69
 }
+
+struct BandCase {
+  Walls walls;
+  Layout layout;
+  double det_min;
+  double disk_mu;
+  const char* name;
+};
+
+class NestedFormWithAPairwiseWallBand : public ::testing::TestWithParam<BandCase> {};
+
+// Every eigenvalue <= 0 (to rounding) for every kind of wall. On the rings the same cases up to the walls
+// grow (the defect above); on the body-fitted layout, whose lattice meets the walls in whole rows, they
+// barely do (measured +1.8e-4 at most, below the threshold).
+TEST_P(NestedFormWithAPairwiseWallBand, HasNoGrowingMode) {
+  const BandCase c = GetParam();
+  const Spectrum s =
+      spectrum(ViscousOperator::nested, WallBand::pairwise, c.det_min, false, c.walls, c.disk_mu, c.layout);
+  const Spectrum before =
+      spectrum(ViscousOperator::nested, WallBand::nested, c.det_min, false, c.walls, c.disk_mu, c.layout);
+  std::cout << c.name << ": max Re lambda h^2 / mu = " << s.max_real << " (" << s.growing
+            << " growing modes); nested up to the walls " << before.max_real << " (" << before.growing << ")\n";
+  EXPECT_EQ(s.growing, 0);
+  EXPECT_LT(s.max_real, 1e-6);
+  if (c.layout == Layout::rings) EXPECT_GT(before.growing, 0);  // each ring case had the defect
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ViscousSpectrum, NestedFormWithAPairwiseWallBand,
+    ::testing::Values(BandCase{Walls::still, Layout::rings, kDetMin, 1.0, "still"},
+                      BandCase{Walls::moving, Layout::rings, kDetMin, 1.0, "moving"},
+                      BandCase{Walls::slip, Layout::rings, kDetMin, 1.0, "slip"},
+                      BandCase{Walls::still, Layout::rings, 0.05, 1.0, "still_det_min_0_05"},
+                      BandCase{Walls::still, Layout::rings, kDetMin, 100.0, "still_disk_mu_100"},
+                      BandCase{Walls::still, Layout::body_fitted, 0.05, 1.0, "still_body_fitted"},
+                      BandCase{Walls::slip, Layout::body_fitted, 0.05, 1.0, "slip_body_fitted"},
+                      BandCase{Walls::channel, Layout::body_fitted, 0.05, 1.0, "channel_body_fitted"}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 // A box of width x height at d/dx = 8 with uniform mu = 1, rho = 1, Re = 1: s = dt.
 struct ImplicitCase {
@@ -168,7 +228,8 @@ struct ImplicitCase {
 
   // Backward Euler from b with s = dt at every particle; u* returned, the report kept.
   std::vector<Vec2> implicit_step(ViscousOperator form, const std::vector<Vec2>& b, double dt) {
-    const ViscousTerm term{form, Blending::harmonic, eta2(cloud)};
+    ViscousTerm term{form, Blending::harmonic, eta2(cloud)};
+    term.find_wall_band(cloud.nb());
     std::vector<Mat2> G(cloud.size());
     std::vector<double> scale(cloud.size(), dt), diagonal(cloud.size());
     for (std::size_t i = 0; i < cloud.size(); ++i) diagonal[i] = term.diagonal(cloud.nb(), cloud.correction, mu, i);
@@ -251,11 +312,11 @@ TEST_P(BackwardEuler, DampsAShearModeByTheExactFactor) {
   EXPECT_LT(lateral, 0.01);
 }
 
-// The stiff region is a disk of mu = 100 (the solid of C100A) in fluid of mu = 1. Backward Euler is not
-// unconditionally solvable with the nested form: next to the mirrored walls it has growing modes (about
-// +0.3 mu / h^2, ViscousSpectrum above; the pairwise form has none), so I - s V turns singular where s mu
-// reaches about 3 h^2 at a wall. The step here is the realistic one: s mu / h^2 = 0.5 at the walls, 50 in
-// the disk.
+// The stiff region is a disk of mu = 100 (the solid of C100A) in fluid of mu = 1. Backward Euler is
+// solvable at any step for a dissipative V; the nested form is that with its wall band in the pairwise form
+// (ViscousSpectrum above; up to the walls it had growing modes of about +0.3 mu / h^2, and I - s V turned
+// singular where s mu reached about 3 h^2 at a wall). The step here is the realistic one: s mu / h^2 = 0.5
+// at the walls, 50 in the disk.
 TEST_P(BackwardEuler, DampsParticleNoiseThatForwardEulerAmplifies) {
   ImplicitCase c(3.0, 3.0, Layout::rings);
   for (std::size_t i = 0; i < c.cloud.size(); ++i)
@@ -268,8 +329,9 @@ TEST_P(BackwardEuler, DampsParticleNoiseThatForwardEulerAmplifies) {
   const auto u = c.implicit_step(GetParam(), b, dt);
   ASSERT_TRUE(c.report.converged) << c.report.iterations << " iterations, residual " << c.report.residual;
   const auto e = c.explicit_step(GetParam(), b, dt);
-  // Gains in max norm, away from the walls and in the wall band (where the nested form's growing modes give
-  // up to 1 / (1 - s mu lambda), about 1 / (1 - 0.5 * 0.3) = 1.2; measured 1.20).
+  // Gains in max norm, away from the walls and in the wall band (where the nested form up to the walls,
+  // with its growing modes, gave up to 1 / (1 - s mu lambda) = 1 / (1 - 0.5 * 0.3) = 1.2; measured 1.20;
+  // with the pairwise band 0.76).
   const auto inner = c.cloud.interior();
   const auto band = c.cloud.select([&](std::size_t i) { return c.cloud.wall_distance(i) < c.cloud.support(); });
   const double start = max_norm(b, c.all());
@@ -279,7 +341,7 @@ TEST_P(BackwardEuler, DampsParticleNoiseThatForwardEulerAmplifies) {
             << implicit_gain << " (wall band " << band_gain << "; " << c.report.iterations << " iterations)\n";
   EXPECT_GT(explicit_gain, 10.0);
   EXPECT_LT(implicit_gain, 1.0);  // nested: 0.92, its two passes barely see particle-scale noise; pairwise 0.5
-  EXPECT_LT(band_gain, 1.25);
+  EXPECT_LT(band_gain, 1.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Forms, BackwardEuler, ::testing::Values(ViscousOperator::nested, ViscousOperator::pairwise),

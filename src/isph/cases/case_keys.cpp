@@ -244,6 +244,8 @@ std::vector<KeySpec> make_keys() {
       choice("viscosity_blending", &N::viscosity_blending, blending_names, "blending of mu, Eq. (7)/(8)"),
       choice("density_blending", &N::density_blending, blending_names, "blending of rho, Eq. (7)/(8)"),
       choice("viscous_operator", &N::viscous_operator, viscous_operator_names, "form of the viscous term"),
+      choice("viscous_wall_band", &N::viscous_wall_band, wall_band_names,
+             "form of the nested viscous term in rows that meet a wall image"),
       choice("viscous_step", &N::viscous_step, viscous_step_names, "time integration of the viscous term"),
       key("viscous_tolerance", &N::viscous_tolerance, "", Range{0.0, 1.0, false, false},
           "relative residual of the implicit viscous solve"),

@@ -11,6 +11,7 @@ enum class KernelKind { quintic, cubic, wendland_c2 };
 enum class Layout { rings, lattice, body_fitted };
 enum class Blending { harmonic, arithmetic };                                  // Eq. (8) WHM, Eq. (7) WAM
 enum class ViscousOperator { nested, pairwise };                               // notes §4
+enum class WallBand { pairwise, nested };                                      // docs/decisions.md
 enum class ViscousStep { explicit_euler, backward_euler };                     // notes §10
 enum class RigidWeights { uniform, mass };                                     // notes §6
 enum class LinearSolverKind { bicgstab_amg, bicgstab_ilut, bicgstab_jacobi };  // notes §8
@@ -32,6 +33,10 @@ inline constexpr std::array<Named<Blending>, 2> blending_names{{
 inline constexpr std::array<Named<ViscousOperator>, 2> viscous_operator_names{{
     {"nested", ViscousOperator::nested, "corrected divergence of mu (grad u + grad u^T), the paper's form"},
     {"pairwise", ViscousOperator::pairwise, "pairwise Laplacian with a pair viscosity (Eq. 19 style)"},
+}};
+inline constexpr std::array<Named<WallBand>, 2> wall_band_names{{
+    {"pairwise", WallBand::pairwise, "rows whose support meets a wall image take the pairwise form (dissipative)"},
+    {"nested", WallBand::nested, "the nested form up to the walls (growing modes in the wall band)"},
 }};
 inline constexpr std::array<Named<ViscousStep>, 2> viscous_step_names{{
     {"explicit", ViscousStep::explicit_euler, "forward Euler in the predictor, Eq. (13), the paper's"},
@@ -58,6 +63,7 @@ struct Numerics {
   Blending viscosity_blending = Blending::harmonic;
   Blending density_blending = Blending::harmonic;
   ViscousOperator viscous_operator = ViscousOperator::nested;
+  WallBand viscous_wall_band = WallBand::pairwise;  // of the nested form (docs/decisions.md)
   ViscousStep viscous_step = ViscousStep::explicit_euler;
   double viscous_tolerance = 1e-8;  // relative residual of the implicit viscous solve
   int viscous_max_iterations = 500;

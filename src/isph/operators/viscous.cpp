@@ -10,12 +10,32 @@ void ViscousTerm::apply(const Neighbourhood& nb, const Correction& c, const std:
   const std::size_t n = nb.points.n_real;
   if (form == ViscousOperator::nested) {
     for_each_particle(n, [&](std::size_t i) { G[i] = vector_gradient(nb, c, u, i); });
-    for_each_particle(n, [&](std::size_t i) { div_tau[i] = nested_viscous_divergence(nb, c, G, mu, i); });
+    const bool banded = in_wall_band_.size() == n;
+    for_each_particle(n, [&](std::size_t i) {
+      div_tau[i] = banded && in_wall_band_[i] ? pairwise_viscous_term(nb, c, u, mu, blending, eta2, i)
+                                              : nested_viscous_divergence(nb, c, G, mu, i);
+    });
   } else {
     for_each_particle(n, [&](std::size_t i) {
       div_tau[i] = pairwise_viscous_term(nb, c, u, mu, blending, eta2, i);
     });
   }
+}
+
+void ViscousTerm::find_wall_band(const Neighbourhood& nb) {
+  if (form != ViscousOperator::nested || band_form != WallBand::pairwise) {
+    in_wall_band_.clear();
+    return;
+  }
+  in_wall_band_.resize(nb.points.n_real);
+  for_each_particle(nb.points.n_real, [&](std::size_t i) {
+    bool meets_a_wall = false;
+    for (auto k = nb.list.begin(i); k < nb.list.end(i) && !meets_a_wall; ++k) {
+      const Vec2 r = nb.points.reflect[nb.list.index[k]];
+      meets_a_wall = r.x != 1.0 || r.y != 1.0;
+    }
+    in_wall_band_[i] = meets_a_wall;
+  });
 }
 
 double ViscousTerm::diagonal(const Neighbourhood& nb, const Correction& c, const std::vector<double>& mu,

@@ -1,5 +1,6 @@
 #pragma once
 // The viscous term div tau of Eq. (2)-(3) in its two forms (notes §4).
+#include <cstdint>
 #include <vector>
 
 #include "isph/model/numerics.hpp"
@@ -47,10 +48,22 @@ inline Vec2 pairwise_viscous_term(const Neighbourhood& nb, const Correction& c, 
 
 // The viscous term div tau of every real particle for the velocity field u, in the chosen form; G is the
 // workspace of the nested form's first pass (grad u).
+//
+// The wall band: the rows whose support meets a mirror image (a wall's, not a periodic copy). Up to the
+// walls the nested form has growing modes there (the images' G' = S G R and the half-empty corrective
+// tensor), so by default those rows take the pairwise form, which is dissipative; with it every eigenvalue
+// of the operator is <= 0 (ViscousSpectrum.*, docs/decisions.md).
 struct ViscousTerm {
+  ViscousTerm(ViscousOperator form_, Blending blending_, double eta2_, WallBand band_form_ = WallBand::pairwise)
+      : form(form_), blending(blending_), eta2(eta2_), band_form(band_form_) {}
+
   ViscousOperator form;
   Blending blending;  // picks the pair viscosity of the pairwise form
   double eta2;        // of Eq. (20)
+  WallBand band_form;
+
+  // Mark the rows of the wall band for this step's neighbour lists (before apply).
+  void find_wall_band(const Neighbourhood& nb);
 
   void apply(const Neighbourhood& nb, const Correction& c, const std::vector<Vec2>& u,
              const std::vector<double>& mu, std::vector<Mat2>& G, std::vector<Vec2>& div_tau) const;
@@ -58,6 +71,9 @@ struct ViscousTerm {
   // with a wall image of i itself (u' = S u_i) folded in. The preconditioner of the implicit update.
   double diagonal(const Neighbourhood& nb, const Correction& c, const std::vector<double>& mu,
                   std::size_t i) const;
+
+ private:
+  std::vector<std::uint8_t> in_wall_band_;  // per real particle; empty: no band
 };
 
 }  // namespace isph

@@ -51,7 +51,8 @@ Simulation::Simulation(Model model, std::optional<State> resumed)
                                  model_.numerics.ppe_ranks)),
       kernel_(model_.numerics.kernel, model_.h()),
       colour_kernel_(model_.numerics.colour_kernel, model_.h()),
-      viscous_{model_.numerics.viscous_operator, model_.numerics.viscosity_blending, laplacian_eta2()},
+      viscous_{model_.numerics.viscous_operator, model_.numerics.viscosity_blending, laplacian_eta2(),
+               model_.numerics.viscous_wall_band},
       implicit_viscosity_(model_.numerics.viscous_tolerance, model_.numerics.viscous_max_iterations),
       contact_(model_.contact, model_.dx(), model_.fluid.reynolds, model_.domain) {
   if (colour_kernel_.support() > kernel_.support() + 1e-12)
@@ -178,6 +179,7 @@ void Simulation::find_neighbours() {
   std::copy(state_.particles.position.begin(), state_.particles.position.end(), points_.position.begin());
   walls_->add_images(points_, kernel_.support());
   neighbours_.build(points_, kernel_, grid_);
+  viscous_.find_wall_band(neighbourhood());
 }
 
 void Simulation::update_phases() {
