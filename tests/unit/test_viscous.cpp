@@ -227,18 +227,20 @@ struct ImplicitCase {
         mu(cloud.size(), 1.0) {}
 
   // Backward Euler from b with s = dt at every particle; u* returned, the report kept.
-  std::vector<Vec2> implicit_step(ViscousOperator form, const std::vector<Vec2>& b, double dt) {
+  std::vector<Vec2> implicit_step(ViscousOperator form, const std::vector<Vec2>& b, double dt,
+                                  ViscousPreconditioner preconditioner = ViscousPreconditioner::jacobi) {
     ViscousTerm term{form, Blending::harmonic, eta2(cloud)};
     term.find_wall_band(cloud.nb());
     std::vector<Mat2> G(cloud.size());
-    std::vector<double> scale(cloud.size(), dt), diagonal(cloud.size());
-    for (std::size_t i = 0; i < cloud.size(); ++i) diagonal[i] = term.diagonal(cloud.nb(), cloud.correction, mu, i);
+    std::vector<double> scale(cloud.size(), dt);
     const ImplicitViscosity::Term V = [&](const std::vector<Vec2>& v, std::vector<Vec2>& out) {
       term.apply(cloud.nb(), cloud.correction, v, mu, G, out);
     };
     std::vector<Vec2> u = b;
-    ImplicitViscosity solver(1e-10, 1000);
-    report = solver.solve(V, scale, diagonal, b, u);
+    const double h = smoothing_length(cloud);
+    ImplicitViscosity solver(preconditioner, 1e-10, 1000, h * h);
+    solver.prepare(cloud.nb(), cloud.correction, term, mu, scale);
+    report = solver.solve(V, scale, b, u);
     return u;
   }
   std::vector<Vec2> explicit_step(ViscousOperator form, const std::vector<Vec2>& b, double dt) {
@@ -342,6 +344,139 @@ TEST_P(BackwardEuler, DampsParticleNoiseThatForwardEulerAmplifies) {
   EXPECT_GT(explicit_gain, 10.0);
   EXPECT_LT(implicit_gain, 1.0);  // nested: 0.92, its two passes barely see particle-scale noise; pairwise 0.5
   EXPECT_LT(band_gain, 1.0);
+}
+
+// The preconditioner's matrix is I - s V_pairwise itself: its product with any u is u - s (V(u) - V(0)) of the
+// pairwise form, on every kind of wall (a slip wall scales the components differently), with a Dirichlet row
+// (s = 0) the identity; each row starts with its diagonal.
+TEST(PairwiseStepMatrix, IsTheBackwardEulerOperatorOfThePairwiseForm) {
+  Model m = test::box_case(2.0, 2.0, 8.0, Layout::rings, test::disk({1.0, 1.0}, 1.0));
+  m.domain = walled_box(Walls::slip);
+  m.domain.sides[top_side].kind = SideKind::wall;
+  m.domain.sides[top_side].velocity = {0.5, 0.0};
+  const test::Cloud cloud(test::layout_positions(m), m.domain, 1.0 / 8.0, KernelKind::quintic, kDetMin);
+  const std::size_t n = cloud.size();
+  std::vector<double> mu(n, 1.0), scale(n, 0.01);
+  for (std::size_t i = 0; i < n; ++i)
+    if (norm(cloud.points.position[i] - Vec2{1.0, 1.0}) < 0.5) mu[i] = 100.0;
+  scale[7] = 0.0;
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> random(-1.0, 1.0);
+  std::vector<Vec2> u(n), zero(n);
+  for (auto& v : u) v = {random(gen), random(gen)};
+  for (const Blending blending : {Blending::harmonic, Blending::arithmetic}) {
+    const ViscousTerm term{ViscousOperator::pairwise, blending, eta2(cloud)};
+    PairwiseStepMatrix matrix;
+    matrix.assemble(cloud.nb(), cloud.correction, term, mu, scale);
+    const CsrMatrix& A = matrix.A;
+    ASSERT_EQ(A.rows(), static_cast<std::int32_t>(2 * n));
+    std::vector<Mat2> G(n);
+    std::vector<Vec2> Vu(n), V0(n);
+    term.apply(cloud.nb(), cloud.correction, u, mu, G, Vu);
+    term.apply(cloud.nb(), cloud.correction, zero, mu, G, V0);
+    double worst = 0.0;
+    for (std::size_t r = 0; r < 2 * n; ++r) {
+      EXPECT_EQ(A.column[static_cast<std::size_t>(A.row_start[r])], static_cast<std::int32_t>(r));
+      double Au = 0.0;
+      for (auto k = A.row_start[r]; k < A.row_start[r + 1]; ++k) {
+        const auto col = static_cast<std::size_t>(A.column[static_cast<std::size_t>(k)]);
+        Au += A.value[static_cast<std::size_t>(k)] * (col % 2 == 0 ? u[col / 2].x : u[col / 2].y);
+      }
+      const std::size_t i = r / 2;
+      const double ui = r % 2 == 0 ? u[i].x : u[i].y;
+      const double Vi = r % 2 == 0 ? Vu[i].x - V0[i].x : Vu[i].y - V0[i].y;
+      worst = std::max(worst, std::abs(Au - (ui - scale[i] * Vi)));
+    }
+    EXPECT_LT(worst, 1e-12);
+    for (auto k = A.row_start[14]; k < A.row_start[16]; ++k)  // the Dirichlet rows of particle 7: identity
+      EXPECT_EQ(A.value[static_cast<std::size_t>(k)], k == A.row_start[14] || k == A.row_start[15] ? 1.0 : 0.0);
+  }
+}
+
+// The stiff block with every row in it (threshold 0) is I - s V itself, for both forms: its product with any
+// u is u - s (V(u) - V(0)), the nested form's two-support rows (and its pairwise wall band) included, on
+// slip, moving and still walls.
+TEST(StiffBlock, WithEveryRowIsTheBackwardEulerOperator) {
+  Model m = test::box_case(2.0, 2.0, 8.0, Layout::rings, test::disk({1.0, 1.0}, 1.0));
+  m.domain = walled_box(Walls::slip);
+  m.domain.sides[top_side].kind = SideKind::wall;
+  m.domain.sides[top_side].velocity = {0.5, 0.0};
+  m.domain.sides[left_side].kind = SideKind::wall;
+  const test::Cloud cloud(test::layout_positions(m), m.domain, 1.0 / 8.0, KernelKind::quintic, kDetMin);
+  const std::size_t n = cloud.size();
+  std::vector<double> mu(n, 1.0), scale(n, 0.01);
+  for (std::size_t i = 0; i < n; ++i)
+    if (norm(cloud.points.position[i] - Vec2{1.0, 1.0}) < 0.5) mu[i] = 100.0;
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> random(-1.0, 1.0);
+  std::vector<Vec2> u(n), zero(n);
+  for (auto& v : u) v = {random(gen), random(gen)};
+  for (const ViscousOperator form : {ViscousOperator::nested, ViscousOperator::pairwise}) {
+    ViscousTerm term{form, Blending::harmonic, eta2(cloud)};
+    term.find_wall_band(cloud.nb());
+    StiffBlock block;
+    block.assemble(cloud.nb(), cloud.correction, term, mu, scale, 0.0);
+    ASSERT_TRUE(block.usable());
+    ASSERT_EQ(block.members().size(), n);
+    Eigen::VectorXd x(2 * n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec2 v = u[static_cast<std::size_t>(block.members()[k])];
+      x[2 * k] = v.x;
+      x[2 * k + 1] = v.y;
+    }
+    const Eigen::VectorXd Ax = block.matrix() * x;
+    std::vector<Mat2> G(n);
+    std::vector<Vec2> Vu(n), V0(n);
+    term.apply(cloud.nb(), cloud.correction, u, mu, G, Vu);
+    term.apply(cloud.nb(), cloud.correction, zero, mu, G, V0);
+    double worst = 0.0, size = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto i = static_cast<std::size_t>(block.members()[k]);
+      const Vec2 expected = u[i] - scale[i] * (Vu[i] - V0[i]);
+      worst = std::max(worst, norm(Vec2{Ax[2 * k], Ax[2 * k + 1]} - expected));
+      size = std::max(size, norm(expected));
+    }
+    std::cout << (form == ViscousOperator::nested ? "nested" : "pairwise") << ": max |A u - (u - s V u)| = " << worst
+              << " of " << size << ", " << block.matrix().nonZeros() / (2 * n) << " entries a row\n";
+    EXPECT_LT(worst, 1e-12 * size);
+  }
+}
+
+// The implicit solve of the nested form reaches the same u* with every preconditioner, and with the stiff
+// block its iteration count does not grow with the viscosity ratio: a disk of mu = M in fluid of mu = 1 at
+// the realistic step s / h^2 = 0.5 (s mu / h^2 = 0.5 M in the disk).
+TEST(BackwardEulerPreconditioners, AgreeAndTheStiffBlockKeepsTheIterationsFlatInTheViscosityRatio) {
+  int first = 0;
+  for (const double M : {10.0, 100.0, 1000.0}) {
+    ImplicitCase c(3.0, 3.0, Layout::rings);
+    for (std::size_t i = 0; i < c.cloud.size(); ++i)
+      if (norm(c.cloud.points.position[i] - Vec2{1.5, 1.5}) < 0.5) c.mu[i] = M;
+    const double pi = std::numbers::pi;
+    const auto b = test::sample(c.cloud.points, [&](Vec2 p) {
+      return Vec2{std::sin(pi * p.x / 3.0) * std::sin(pi * p.y / 3.0), 0.5 * std::sin(2.0 * pi * p.y / 3.0)};
+    });
+    const double h = smoothing_length(c.cloud), dt = 0.5 * h * h;
+    const auto block = c.implicit_step(ViscousOperator::nested, b, dt, ViscousPreconditioner::stiff_block);
+    ASSERT_TRUE(c.report.converged) << c.report.iterations << " iterations, residual " << c.report.residual;
+    const int block_iterations = c.report.iterations;
+    std::cout << "M = " << M << ": BiCGSTAB iterations, stiff-block " << block_iterations;
+    for (const auto other : {ViscousPreconditioner::jacobi, ViscousPreconditioner::amg}) {
+      const auto u = c.implicit_step(ViscousOperator::nested, b, dt, other);
+      std::cout << (other == ViscousPreconditioner::jacobi ? ", jacobi " : ", amg ") << c.report.iterations
+                << (c.report.converged ? "" : " (not converged)");
+      if (!c.report.converged) continue;
+      double d2 = 0.0, b2 = 0.0;
+      for (std::size_t i = 0; i < b.size(); ++i) {
+        d2 += norm2(u[i] - block[i]);
+        b2 += norm2(b[i]);
+      }
+      EXPECT_LT(std::sqrt(d2 / b2), 1e-8);
+      EXPECT_LT(block_iterations, c.report.iterations);
+    }
+    std::cout << "\n";
+    if (first == 0) first = block_iterations;
+    EXPECT_LE(block_iterations, first + 5);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Forms, BackwardEuler, ::testing::Values(ViscousOperator::nested, ViscousOperator::pairwise),

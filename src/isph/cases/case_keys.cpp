@@ -246,6 +246,8 @@ std::vector<KeySpec> make_keys() {
       choice("viscous_operator", &N::viscous_operator, viscous_operator_names, "form of the viscous term"),
       choice("viscous_wall_band", &N::viscous_wall_band, wall_band_names,
              "form of the nested viscous term in rows that meet a wall image"),
+      choice("viscous_preconditioner", &N::viscous_preconditioner, viscous_preconditioner_names,
+             "preconditioner of the implicit viscous solve"),
       choice("viscous_step", &N::viscous_step, viscous_step_names, "time integration of the viscous term"),
       key("viscous_tolerance", &N::viscous_tolerance, "", Range{0.0, 1.0, false, false},
           "relative residual of the implicit viscous solve"),

@@ -12,6 +12,7 @@ enum class Layout { rings, lattice, body_fitted };
 enum class Blending { harmonic, arithmetic };                                  // Eq. (8) WHM, Eq. (7) WAM
 enum class ViscousOperator { nested, pairwise };                               // notes §4
 enum class WallBand { pairwise, nested };                                      // docs/decisions.md
+enum class ViscousPreconditioner { stiff_block, amg, jacobi };                          // docs/decisions.md
 enum class ViscousStep { explicit_euler, backward_euler };                     // notes §10
 enum class RigidWeights { uniform, mass };                                     // notes §6
 enum class LinearSolverKind { bicgstab_amg, bicgstab_ilut, bicgstab_jacobi };  // notes §8
@@ -42,6 +43,12 @@ inline constexpr std::array<Named<ViscousStep>, 2> viscous_step_names{{
     {"explicit", ViscousStep::explicit_euler, "forward Euler in the predictor, Eq. (13), the paper's"},
     {"implicit", ViscousStep::backward_euler, "backward Euler, one matrix-free BiCGSTAB solve per step"},
 }};
+inline constexpr std::array<Named<ViscousPreconditioner>, 3> viscous_preconditioner_names{{
+    {"stiff-block", ViscousPreconditioner::stiff_block,
+     "the stiff rows (s mu >= h^2) exactly, by sparse LU of their block; the diagonal elsewhere"},
+    {"amg", ViscousPreconditioner::amg, "one BoomerAMG V-cycle on the assembled pairwise form (hypre)"},
+    {"jacobi", ViscousPreconditioner::jacobi, "the diagonal of the pairwise form"},
+}};
 inline constexpr std::array<Named<RigidWeights>, 2> rigid_weight_names{{
     {"uniform", RigidWeights::uniform, "plain mean over solid particles, Eq. (9)-(10)"},
     {"mass", RigidWeights::mass, "mass-weighted mean (rho / psi)"},
@@ -65,6 +72,7 @@ struct Numerics {
   ViscousOperator viscous_operator = ViscousOperator::nested;
   WallBand viscous_wall_band = WallBand::pairwise;  // of the nested form (docs/decisions.md)
   ViscousStep viscous_step = ViscousStep::explicit_euler;
+  ViscousPreconditioner viscous_preconditioner = ViscousPreconditioner::stiff_block;  // of the implicit step
   double viscous_tolerance = 1e-8;  // relative residual of the implicit viscous solve
   int viscous_max_iterations = 500;
   RigidWeights rigid_weights = RigidWeights::uniform;

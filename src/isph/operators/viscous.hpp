@@ -64,9 +64,21 @@ struct ViscousTerm {
 
   // Mark the rows of the wall band for this step's neighbour lists (before apply).
   void find_wall_band(const Neighbourhood& nb);
+  // Whether row i takes the pairwise form: the pairwise term, or the nested one's wall band.
+  bool pairwise_row(std::size_t i) const {
+    return form == ViscousOperator::pairwise || (i < in_wall_band_.size() && in_wall_band_[i]);
+  }
 
   void apply(const Neighbourhood& nb, const Correction& c, const std::vector<Vec2>& u,
              const std::vector<double>& mu, std::vector<Mat2>& G, std::vector<Vec2>& div_tau) const;
+  // Row i of the linear part of V as derivatives: visit(r, a, d) with d = (dV_i^x, dV_i^y) / du_r^a, for r
+  // a real particle and a component a (0: x, 1: y); a column may be visited more than once (the entry is
+  // the sum). The nested form by the chain rule through grad u, a two-support stencil; the pairwise form
+  // (and the wall band) by its pairs.
+  template <class Visit>
+  void linearised_row(const Neighbourhood& nb, const Correction& c, const std::vector<double>& mu, std::size_t i,
+                      Visit&& visit) const;
+
   // An estimate of -d(div tau)_i/du_i, the same for both components: the pairwise form's own diagonal,
   // with a wall image of i itself (u' = S u_i) folded in. The preconditioner of the implicit update.
   double diagonal(const Neighbourhood& nb, const Correction& c, const std::vector<double>& mu,
@@ -75,5 +87,66 @@ struct ViscousTerm {
  private:
   std::vector<std::uint8_t> in_wall_band_;  // per real particle; empty: no band
 };
+
+namespace detail {
+inline double component(Vec2 v, int a) { return a == 0 ? v.x : v.y; }
+inline Vec2 unit(int a) { return a == 0 ? Vec2{1.0, 0.0} : Vec2{0.0, 1.0}; }
+}  // namespace detail
+
+template <class Visit>
+void ViscousTerm::linearised_row(const Neighbourhood& nb, const Correction& c, const std::vector<double>& mu,
+                                 std::size_t i, Visit&& visit) const {
+  using detail::component;
+  using detail::unit;
+  const auto self = static_cast<std::int32_t>(i);
+  if (pairwise_row(i)) {  // V_i^m = sum_j w_ij mu_ij (u_i^m - S_j^m u_p^m)
+    for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
+      const auto j = nb.list.index[k];
+      const auto p = nb.points.parent[j];
+      const double cij = laplacian_weight(nb, c, i, k, eta2) * pair_viscosity(blending, mu[i], mu[p]);
+      const Vec2 S = nb.points.velocity_scale[j];
+      for (int m = 0; m < 2; ++m) {
+        visit(self, m, cij * unit(m));
+        visit(p, m, -cij * component(S, m) * unit(m));
+      }
+    }
+    return;
+  }
+  // V_i^m = sum_j tau_j^{mk} w_j^k over the points j of i's row and i itself, w_j = V_j gradW_ij a_i^-1 and
+  // w_i = -sum_j w_j; tau_j = mu_q (G' + G'^T) with G' = S G_q R, q the parent of j.
+  // G_q^{ab} = sum_l V_l (S_l^a u_p(l)^a - u_q^a) g_ql^b, g_ql = gradW_ql a_q^-1.
+  auto through_gradient = [&](std::int32_t q, Vec2 S, Vec2 R, Vec2 w) {
+    double T[2][2][2] = {};  // V_i^m += T[m][a][b] G_q^{ab}
+    for (int m = 0; m < 2; ++m)
+      for (int k = 0; k < 2; ++k) {
+        T[m][m][k] += mu[q] * component(S, m) * component(R, k) * component(w, k);
+        T[m][k][m] += mu[q] * component(S, k) * component(R, m) * component(w, k);
+      }
+    const Mat2& a_q = c.a_inverse[q];
+    Vec2 g_sum;
+    for (auto l = nb.list.begin(q); l < nb.list.end(q); ++l) {
+      const auto jl = nb.list.index[l];
+      const Vec2 g = nb.volume(jl) * (nb.list.gradW[l] * a_q);
+      g_sum += g;
+      const Vec2 Sl = nb.points.velocity_scale[jl];
+      for (int a = 0; a < 2; ++a) {
+        const Vec2 d{T[0][a][0] * g.x + T[0][a][1] * g.y, T[1][a][0] * g.x + T[1][a][1] * g.y};
+        visit(nb.points.parent[jl], a, component(Sl, a) * d);
+      }
+    }
+    for (int a = 0; a < 2; ++a)
+      visit(q, a, -1.0 * Vec2{T[0][a][0] * g_sum.x + T[0][a][1] * g_sum.y,
+                              T[1][a][0] * g_sum.x + T[1][a][1] * g_sum.y});
+  };
+  const Mat2& a_i = c.a_inverse[i];
+  Vec2 w_sum;
+  for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
+    const auto j = nb.list.index[k];
+    const Vec2 w = nb.volume(j) * (nb.list.gradW[k] * a_i);
+    w_sum += w;
+    through_gradient(nb.points.parent[j], nb.points.velocity_scale[j], nb.points.reflect[j], w);
+  }
+  through_gradient(self, {1.0, 1.0}, {1.0, 1.0}, -1.0 * w_sum);
+}
 
 }  // namespace isph

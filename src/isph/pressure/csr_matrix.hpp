@@ -4,6 +4,7 @@
 // The other entries follow in ascending column order, except that the one the diagonal displaced from the
 // front sits in the diagonal's place.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace isph {
@@ -16,5 +17,27 @@ struct CsrMatrix {
   std::int32_t rows() const { return row_start.empty() ? 0 : static_cast<std::int32_t>(row_start.size() - 1); }
   std::int32_t non_zeros() const { return row_start.empty() ? 0 : row_start.back(); }
 };
+
+// Merge the (column, value) entries of one row in place: sort by column, add duplicates; returns the count.
+// Value: double, or a small vector type (the two components of a vector equation's rows).
+template <class Value>
+std::int32_t merge_row_entries(std::int32_t* col, Value* val, std::int32_t n) {
+  for (std::int32_t a = 1; a < n; ++a)  // insertion sort: rows hold a few dozen entries
+    for (std::int32_t b = a; b > 0 && col[b - 1] > col[b]; --b) {
+      std::swap(col[b - 1], col[b]);
+      std::swap(val[b - 1], val[b]);
+    }
+  std::int32_t out = 0;
+  for (std::int32_t a = 0; a < n; ++a) {
+    if (out > 0 && col[out - 1] == col[a]) {
+      val[out - 1] += val[a];
+    } else {
+      col[out] = col[a];
+      val[out] = val[a];
+      ++out;
+    }
+  }
+  return out;
+}
 
 }  // namespace isph

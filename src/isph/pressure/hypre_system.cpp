@@ -182,6 +182,13 @@ SolveReport HypreSystem::solve(double tolerance) {
   return {status == 0 && residual <= tolerance, static_cast<int>(iterations), residual};
 }
 
+void HypreSystem::precondition() {
+  hypre_ParVectorSetConstantValues(x_, 0.0);
+  HYPRE_BoomerAMGSolve(amg_, reinterpret_cast<HYPRE_ParCSRMatrix>(A_), reinterpret_cast<HYPRE_ParVector>(b_),
+                       reinterpret_cast<HYPRE_ParVector>(x_));
+  HYPRE_ClearAllErrors();
+}
+
 void HypreSystem::release_solvers() {
   if (mpi_finalised()) return;
   if (krylov_) HYPRE_ParCSRBiCGSTABDestroy(krylov_);

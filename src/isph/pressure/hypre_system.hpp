@@ -51,6 +51,8 @@ class HypreSystem {
   // matrix of the set-up step is used later.
   void rebuild_hierarchy(double tolerance, int max_iterations);
   SolveReport solve(double tolerance);  // BiCGSTAB from x
+  // x = M^{-1} b: one V-cycle of the hierarchy from x = 0, the preconditioner alone.
+  void precondition();
 
  private:
   static double* vector_data(hypre_ParVector* v) { return hypre_VectorData(hypre_ParVectorLocalVector(v)); }

@@ -34,26 +34,6 @@ std::int32_t distinct_columns(const NeighbourList& list, const Points& points, s
   return count;
 }
 
-// Merge the (column, value) entries of one row in place: sort by column, add duplicates; returns the count.
-std::int32_t merge_row(std::int32_t* col, double* val, std::int32_t n) {
-  for (std::int32_t a = 1; a < n; ++a)  // insertion sort: rows hold a few dozen entries
-    for (std::int32_t b = a; b > 0 && col[b - 1] > col[b]; --b) {
-      std::swap(col[b - 1], col[b]);
-      std::swap(val[b - 1], val[b]);
-    }
-  std::int32_t out = 0;
-  for (std::int32_t a = 0; a < n; ++a) {
-    if (out > 0 && col[out - 1] == col[a]) {
-      val[out - 1] += val[a];
-    } else {
-      col[out] = col[a];
-      val[out] = val[a];
-      ++out;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 double pressure_source(const Neighbourhood& nb, const Correction& c, const std::vector<Vec2>& u_star,
@@ -122,7 +102,7 @@ void PressureSystem::assemble(const Neighbourhood& nb, const Correction& c, cons
     }
     row.column[m] = static_cast<std::int32_t>(i);
     row.value[m] = diagonal;
-    const std::int32_t merged = merge_row(row.column.data(), row.value.data(), m + 1);
+    const std::int32_t merged = merge_row_entries(row.column.data(), row.value.data(), m + 1);
     assert(merged == row_length_[i]);
     std::copy_n(row.column.data(), merged, out_col);
     std::copy_n(row.value.data(), merged, out_val);

@@ -1,14 +1,22 @@
 #pragma once
 // Backward Euler of the viscous term (notes §10): (I - s V) u* = u^n + dt f, with s_i = dt / (rho_i Re) and V
 // the case's viscous term (nested or pairwise), which is linear in u (a wall image carries S u). V is never
-// assembled: BiCGSTAB applies it, two or four particle sweeps per product, with a diagonal preconditioner.
-// Stable at any step for a dissipative V, so the viscous limit no longer sets the step.
+// assembled: BiCGSTAB applies it, two or four particle sweeps per product. Its preconditioner is either the
+// diagonal of I - s V_pairwise (jacobi) or one BoomerAMG V-cycle on I - s V_pairwise assembled with the
+// case's viscosities (amg; docs/decisions.md). Stable at any step for a dissipative V, so the viscous limit
+// no longer sets the step.
 #include <functional>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
 
 #include "isph/core/vec2.hpp"
+#include "isph/model/numerics.hpp"
+#include "isph/operators/viscous.hpp"
+#include "isph/pressure/amg_preconditioner.hpp"
+#include "isph/pressure/csr_matrix.hpp"
 
 namespace isph {
 
@@ -18,22 +26,78 @@ struct ViscousSolveReport {
   double residual = 0.0;  // relative residual |b - (I - s V) u| / |b|
 };
 
+// I - s V_pairwise in compressed rows (csr_matrix.hpp's layout), the unknowns interleaved (u_0x, u_0y, u_1x,
+// ...): row 2i + m holds the columns 2p + m of the parents p of i's neighbours. A row with s_i = 0 is the
+// identity (a held body's Dirichlet row). scratch: one row's staging per thread, grown as needed.
+struct PairwiseStepMatrix {
+  void assemble(const Neighbourhood& nb, const Correction& c, const ViscousTerm& term, const std::vector<double>& mu,
+                const std::vector<double>& scale);
+  CsrMatrix A;
+
+ private:
+  struct RowScratch {
+    std::vector<std::int32_t> column;
+    std::vector<Vec2> value;
+  };
+  std::vector<std::int32_t> row_length_;
+  std::vector<RowScratch> scratch_;
+};
+
+// The stiff rows' own block of I - s V: the rows whose viscous part outweighs the identity, s_i mu_j >=
+// threshold for some neighbour j, exact (ViscousTerm::linearised_row), restricted to the stiff columns and
+// factorised by sparse LU. In a settling body these are the solid and one support of fluid around it.
+class StiffBlock {
+ public:
+  void assemble(const Neighbourhood& nb, const Correction& c, const ViscousTerm& term, const std::vector<double>& mu,
+                const std::vector<double>& scale, double threshold);
+  // Whether it holds rows and its factorisation succeeded.
+  bool usable() const { return !members_.empty() && factorised_; }
+  // z_S = A_SS^{-1} r_S on the stiff unknowns; the others of z are left as they are.
+  void solve(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
+  // The particles of the block in its order; its unknowns are (2 k, 2 k + 1) for the k-th.
+  const std::vector<std::int32_t>& members() const { return members_; }
+  const Eigen::SparseMatrix<double>& matrix() const { return A_; }
+
+ private:
+  std::vector<std::int32_t> members_, local_;  // local_: the index in members_, -1 outside
+  std::vector<Eigen::Triplet<double>> triplets_;
+  Eigen::SparseMatrix<double> A_;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
+  bool factorised_ = false;
+  mutable Eigen::VectorXd r_s_, z_s_;
+};
+
 class ImplicitViscosity {
  public:
   // div_tau = V(u) at every real particle.
   using Term = std::function<void(const std::vector<Vec2>& u, std::vector<Vec2>& div_tau)>;
 
-  ImplicitViscosity(double tolerance, int max_iterations) : tolerance_(tolerance), max_iterations_(max_iterations) {}
+  // stiff_threshold: s mu at and above which a row is stiff (stiff-block), h^2 in a run.
+  ImplicitViscosity(ViscousPreconditioner preconditioner, double tolerance, int max_iterations,
+                    double stiff_threshold)
+      : preconditioner_(preconditioner),
+        tolerance_(tolerance),
+        max_iterations_(max_iterations),
+        stiff_threshold_(stiff_threshold) {}
 
-  // scale: s_i; diagonal: an estimate of -dV_i/du_i (both components). u: in, the starting guess; out, u*.
-  ViscousSolveReport solve(const Term& V, const std::vector<double>& scale, const std::vector<double>& diagonal,
-                           const std::vector<Vec2>& b, std::vector<Vec2>& u);
+  // This step's preconditioner for the scales s_i (0 in a Dirichlet row), from the pairwise form with the
+  // term's blending and eta.
+  void prepare(const Neighbourhood& nb, const Correction& c, const ViscousTerm& term, const std::vector<double>& mu,
+               const std::vector<double>& scale);
+  // u: in, the starting guess; out, u*.
+  ViscousSolveReport solve(const Term& V, const std::vector<double>& scale, const std::vector<Vec2>& b,
+                           std::vector<Vec2>& u);
 
  private:
+  ViscousPreconditioner preconditioner_;
   double tolerance_;
   int max_iterations_;
+  double stiff_threshold_;
   std::vector<Vec2> in_, out_;  // V's argument and value, reused between products
   Eigen::VectorXd b_, x_, inverse_diagonal_;
+  PairwiseStepMatrix pairwise_;
+  AmgPreconditioner amg_;
+  StiffBlock stiff_;
 };
 
 }  // namespace isph

@@ -53,7 +53,8 @@ Simulation::Simulation(Model model, std::optional<State> resumed)
       colour_kernel_(model_.numerics.colour_kernel, model_.h()),
       viscous_{model_.numerics.viscous_operator, model_.numerics.viscosity_blending, laplacian_eta2(),
                model_.numerics.viscous_wall_band},
-      implicit_viscosity_(model_.numerics.viscous_tolerance, model_.numerics.viscous_max_iterations),
+      implicit_viscosity_(model_.numerics.viscous_preconditioner, model_.numerics.viscous_tolerance,
+                          model_.numerics.viscous_max_iterations, model_.h() * model_.h()),
       contact_(model_.contact, model_.dx(), model_.fluid.reynolds, model_.domain) {
   if (colour_kernel_.support() > kernel_.support() + 1e-12)
     throw InputError("numerics.colour_kernel: its support must not exceed that of numerics.kernel");
@@ -112,7 +113,6 @@ Simulation::Simulation(Model model, std::optional<State> resumed)
     predictor_rhs_.resize(n);
     wall_term_.resize(n);
     viscous_scale_.resize(n);
-    viscous_diagonal_.resize(n);
   }
   rhs_.setZero(static_cast<Eigen::Index>(n));
   p_.setZero(static_cast<Eigen::Index>(n));
@@ -227,7 +227,6 @@ ViscousSolveReport Simulation::predict(double dt) {
     for_each_particle(n, [&](std::size_t i) {
       predictor_rhs_[i] = u[i] + dt * body_force(i);
       viscous_scale_[i] = dt / (rho[i] * re);
-      viscous_diagonal_[i] = viscous_.diagonal(nb, correction_, mu, i);
       u_star_[i] = u[i];  // starting guess
     });
     // A held body is a Dirichlet boundary of the solve: its rows read u* = its rigid velocity at t + dt.
@@ -252,7 +251,8 @@ ViscousSolveReport Simulation::predict(double dt) {
       if (points_.affine) for_each_particle(n, [&](std::size_t i) { div_tau[i] -= wall_term_[i]; });
     };
     // Eq. (13) with div tau at u*: (I - dt/(rho Re) V) u* = u^n + dt f (+ s c).
-    report = implicit_viscosity_.solve(V, viscous_scale_, viscous_diagonal_, predictor_rhs_, u_star_);
+    implicit_viscosity_.prepare(nb, correction_, viscous_, mu, viscous_scale_);
+    report = implicit_viscosity_.solve(V, viscous_scale_, predictor_rhs_, u_star_);
     if (!state_.bodies.empty()) viscous_.apply(nb, correction_, u_star_, mu, grad_u_, div_tau_);  // at u*
   }
   // The viscous load on each body: sum m_j div(tau)_j / (rho_j Re) over its particles.

@@ -116,7 +116,7 @@ class Simulation {
   PressureSystem ppe_;
   std::vector<Vec2> u_star_, u_new_, shift_, div_tau_, predictor_rhs_, wall_term_;
   std::vector<Mat2> grad_u_;
-  std::vector<double> viscous_scale_, viscous_diagonal_;
+  std::vector<double> viscous_scale_;
   Vector rhs_, p_;
   std::vector<BodyState> bodies_before_;
   std::vector<RigidMotion> motions_;
