@@ -2,7 +2,7 @@
 """The paper's study: Table 2, Figures 2-4, a convergence study and a sensitivity table.
 
 usage:
-  study.py paper [--cases C1,C100,...] [--force] [--jobs N]   -> results/paper/
+  study.py paper [--cases C1,C100,...] [--variants "C300 explicit,..."] [--force] [--jobs N]   -> results/paper/
   study.py convergence [--case C100] [--resolutions 9,12,18,24] [--force]   -> results/convergence/<case>/
   study.py sensitivity [--force]                              -> results/sensitivity/
 
@@ -30,6 +30,13 @@ import numpy as np  # noqa: E402
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 ISPH = ROOT / "build" / "isph"
 CASES = ["C1", "C3", "C10", "C30", "C100", "C300", "C1000", "C100A"]
+# Rows below Table 2: a case with one setting changed, beside the paper's value of that case.
+TABLE2_VARIANTS = {  # row: (case, overrides)
+    "C300 explicit": ("C300", ["numerics.viscous_step=explicit"]),
+    "C1000 explicit": ("C1000", ["numerics.viscous_step=explicit"]),
+    "C100 implicit": ("C100", ["numerics.viscous_step=implicit"]),
+    "C100 tensor_det_min 0.05": ("C100", ["numerics.tensor_det_min=0.05"]),
+}
 SENSITIVITY = {  # name: (meaning, overrides) for C100 at d/dx = 18
     "reference": ("C100 as shipped", []),
     "pairwise_viscous": ("viscous_operator = pairwise", ["numerics.viscous_operator=pairwise"]),
@@ -121,13 +128,21 @@ def snapshot_near(run_dir, t):
 
 # ---- the paper's table and figures
 
-def write_table2(out, runs):
+def variant_dir(out, row):
+    return out / row.replace(" ", "_")
+
+
+def write_table2(out, runs, variants=()):
+    """runs: case -> run folder; variants: the TABLE2_VARIANTS rows to add below, where run."""
     paper = paper_table()
     rows = []
-    for case, run_dir in runs.items():
+    named = [(case, case, run_dir) for case, run_dir in runs.items()]
+    named += [(row, TABLE2_VARIANTS[row][0], variant_dir(out, row)) for row in variants
+              if completed(variant_dir(out, row))]
+    for row, case, run_dir in named:
         s = summary(run_dir) if completed(run_dir) else None
         t, uy = (s["t_at_y6"], s["uy_at_y6"]) if s else (None, None)
-        rows.append((case, t, uy) + paper[case])
+        rows.append((row, t, uy) + paper[case])
     with open(out / "table2.csv", "w") as f:
         f.write("case,t_at_y6,uy_at_y6,paper_t_at_y6,paper_uy_at_y6\n")
         for case, t, uy, pt, puy in rows:
@@ -313,12 +328,14 @@ def sensitivity(force):
     print("\n".join(lines))
 
 
-def paper(cases, force):
+def paper(cases, variants, force):
     out = ROOT / "results" / "paper"
     runs = {c: out / c for c in cases}
-    wall = run_all([(c, d, []) for c, d in runs.items()], force, 1)
+    jobs = [(c, d, []) for c, d in runs.items()]
+    jobs += [(TABLE2_VARIANTS[v][0], variant_dir(out, v), TABLE2_VARIANTS[v][1]) for v in variants]
+    wall = run_all(jobs, force, 1)
     all_runs = {c: out / c for c in CASES}
-    write_table2(out, all_runs)
+    write_table2(out, all_runs, list(TABLE2_VARIANTS))
     figure2(out, all_runs)
     figure3(out, all_runs)
     figure4(out, all_runs)
@@ -329,13 +346,15 @@ if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("what", choices=["paper", "convergence", "sensitivity"])
     parser.add_argument("--cases", default=",".join(CASES))
+    parser.add_argument("--variants", default=",".join(TABLE2_VARIANTS),
+                        help="paper: the rows below Table 2 to run ('' for none)")
     parser.add_argument("--case", default="C100", choices=CASES, help="convergence: the case to refine")
     parser.add_argument("--resolutions", default="9,12,18,24")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--force", action="store_true")
     args = parser.parse_args()
     if args.what == "paper":
-        paper(args.cases.split(","), args.force)
+        paper([c for c in args.cases.split(",") if c], [v for v in args.variants.split(",") if v], args.force)
     elif args.what == "convergence":
         convergence(args.case, [int(r) for r in args.resolutions.split(",")], args.force)
     else:

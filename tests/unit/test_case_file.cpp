@@ -52,8 +52,8 @@ TEST(ShippedCases, PaperTable1CasesParseWithTheirViscosityRatioAndBlending) {
       {"C10", 10, Blending::harmonic, ViscousStep::explicit_euler},
       {"C30", 30, Blending::harmonic, ViscousStep::explicit_euler},
       {"C100", 100, Blending::harmonic, ViscousStep::explicit_euler},
-      {"C300", 300, Blending::harmonic, ViscousStep::explicit_euler},
-      {"C1000", 1000, Blending::harmonic, ViscousStep::explicit_euler},
+      {"C300", 300, Blending::harmonic, ViscousStep::backward_euler},
+      {"C1000", 1000, Blending::harmonic, ViscousStep::backward_euler},
       {"C100A", 100, Blending::arithmetic, ViscousStep::backward_euler},  // notes §10
   };
   for (const PaperCase& expected : table1) {
