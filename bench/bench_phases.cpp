@@ -15,14 +15,25 @@ using isph::Simulation;
 
 constexpr double bench_dt = 0.05;
 
-// One simulation per resolution, built on first use and shared by the benchmarks of that resolution.
-Simulation& scene(int resolution) {
-  static std::map<int, std::unique_ptr<Simulation>> scenes;
-  auto& slot = scenes[resolution];
+// The scenes: the paper's C100 (explicit), and C100A (WAM with the implicit viscous step) with each
+// preconditioner of that step.
+enum class Scene { c100, c100a_stiff_block, c100a_jacobi, c100a_amg };
+
+// One simulation per resolution and scene, built on first use and shared by the benchmarks of that resolution.
+Simulation& scene(int resolution, Scene kind = Scene::c100) {
+  static std::map<std::pair<int, Scene>, std::unique_ptr<Simulation>> scenes;
+  auto& slot = scenes[{resolution, kind}];
   if (!slot) {
     isph::Model c;
     c.name = "bench";
     c.bodies.push_back(isph::BodySpec{});
+    if (kind != Scene::c100) {
+      c.numerics.viscosity_blending = c.numerics.density_blending = isph::Blending::arithmetic;
+      c.numerics.viscous_step = isph::ViscousStep::backward_euler;
+      c.numerics.viscous_preconditioner = kind == Scene::c100a_jacobi ? isph::ViscousPreconditioner::jacobi
+                                          : kind == Scene::c100a_amg  ? isph::ViscousPreconditioner::amg
+                                                                      : isph::ViscousPreconditioner::stiff_block;
+    }
     c.numerics.resolution = resolution;
     c.output.snapshot_interval = 0.0;
     c.output.plots = false;
@@ -60,6 +71,17 @@ void BM_ViscousPredictor(benchmark::State& state) {  // Eq. (13) with the nested
   Simulation& sim = scene(static_cast<int>(state.range(0)));
   for (auto _ : state) sim.predict(bench_dt);
   count(state, sim);
+}
+
+// The predictor of C100A: the implicit viscous solve (its preconditioner set up anew, from u^n) and the
+// rigid projection; against BM_ViscousPredictor, the explicit step's.
+void BM_ImplicitViscousPredictor(benchmark::State& state, Scene kind) {
+  Simulation& sim = scene(static_cast<int>(state.range(0)), kind);
+  isph::ViscousSolveReport report;
+  for (auto _ : state) report = sim.predict(bench_dt);
+  count(state, sim);
+  state.counters["iterations"] = report.iterations;
+  if (!report.converged) state.SkipWithError("the viscous solve did not converge");
 }
 
 void BM_PressureAssembly(benchmark::State& state) {  // div u*, Eq. (15) in CSR
@@ -105,6 +127,9 @@ void resolutions_to_250k(benchmark::internal::Benchmark* b) {  // the Eigen solv
 BENCHMARK(BM_NeighbourBuild)->Apply(resolutions);
 BENCHMARK(BM_DensityColourCorrection)->Apply(resolutions);
 BENCHMARK(BM_ViscousPredictor)->Apply(resolutions);
+BENCHMARK_CAPTURE(BM_ImplicitViscousPredictor, stiff_block, Scene::c100a_stiff_block)->Apply(resolutions);
+BENCHMARK_CAPTURE(BM_ImplicitViscousPredictor, jacobi, Scene::c100a_jacobi)->Apply(resolutions_to_250k);
+BENCHMARK_CAPTURE(BM_ImplicitViscousPredictor, amg, Scene::c100a_amg)->Apply(resolutions_to_250k);
 BENCHMARK(BM_PressureAssembly)->Apply(resolutions);
 BENCHMARK(BM_PressureCorrection)->Apply(resolutions);
 BENCHMARK_CAPTURE(BM_PressureSolve, amg, isph::LinearSolverKind::bicgstab_amg)->Apply(resolutions);

@@ -203,7 +203,9 @@ TEST_P(NestedFormWithAPairwiseWallBand, HasNoGrowingMode) {
             << " growing modes); nested up to the walls " << before.max_real << " (" << before.growing << ")\n";
   EXPECT_EQ(s.growing, 0);
   EXPECT_LT(s.max_real, 1e-6);
-  if (c.layout == Layout::rings) EXPECT_GT(before.growing, 0);  // each ring case had the defect
+  if (c.layout == Layout::rings) {
+    EXPECT_GT(before.growing, 0);  // each ring case had the defect
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -459,6 +461,14 @@ TEST(BackwardEulerPreconditioners, AgreeAndTheStiffBlockKeepsTheIterationsFlatIn
     const auto block = c.implicit_step(ViscousOperator::nested, b, dt, ViscousPreconditioner::stiff_block);
     ASSERT_TRUE(c.report.converged) << c.report.iterations << " iterations, residual " << c.report.residual;
     const int block_iterations = c.report.iterations;
+    // The equation itself, with V applied anew: |b - (u - s V u)| / |b|, the solve's tolerance 1e-10.
+    const auto Vu = viscous_term(c.cloud, ViscousOperator::nested, block, c.mu);
+    double r2 = 0.0, bb = 0.0;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      r2 += norm2(b[i] - (block[i] - dt * Vu[i]));
+      bb += norm2(b[i]);
+    }
+    EXPECT_LT(std::sqrt(r2 / bb), 1e-9);
     std::cout << "M = " << M << ": BiCGSTAB iterations, stiff-block " << block_iterations;
     for (const auto other : {ViscousPreconditioner::jacobi, ViscousPreconditioner::amg}) {
       const auto u = c.implicit_step(ViscousOperator::nested, b, dt, other);

@@ -68,6 +68,11 @@ inline Mat2 vector_gradient(const Neighbourhood& nb, const Correction& c, const 
   return B * c.a_inverse[i];
 }
 
+// The weight of pair k of row i in Eq. (18): grad f_i = sum_k (f_j - f_i) V_j gradW_ij a_i^{-1} (row form).
+inline Vec2 gradient_weight(const Neighbourhood& nb, const Correction& c, std::size_t i, std::int64_t k) {
+  return nb.volume(nb.list.index[k]) * (nb.list.gradW[k] * c.a_inverse[i]);
+}
+
 // Divergence: the trace of the corrected gradient.
 inline double divergence(const Neighbourhood& nb, const Correction& c, const std::vector<Vec2>& u,
                          std::size_t i) {

@@ -122,31 +122,27 @@ void ViscousTerm::linearised_row(const Neighbourhood& nb, const Correction& c, c
         T[m][m][k] += mu[q] * component(S, m) * component(R, k) * component(w, k);
         T[m][k][m] += mu[q] * component(S, k) * component(R, m) * component(w, k);
       }
-    const Mat2& a_q = c.a_inverse[q];
+    auto dV_dG = [&](int a, Vec2 g) {  // (T[m][a][b] g^b) for m = x, y
+      return Vec2{T[0][a][0] * g.x + T[0][a][1] * g.y, T[1][a][0] * g.x + T[1][a][1] * g.y};
+    };
     Vec2 g_sum;
     for (auto l = nb.list.begin(q); l < nb.list.end(q); ++l) {
       const auto jl = nb.list.index[l];
-      const Vec2 g = nb.volume(jl) * (nb.list.gradW[l] * a_q);
+      const Vec2 g = gradient_weight(nb, c, q, l);
       g_sum += g;
-      const Vec2 Sl = nb.points.velocity_scale[jl];
-      for (int a = 0; a < 2; ++a) {
-        const Vec2 d{T[0][a][0] * g.x + T[0][a][1] * g.y, T[1][a][0] * g.x + T[1][a][1] * g.y};
-        visit(nb.points.parent[jl], a, component(Sl, a) * d);
-      }
+      for (int a = 0; a < 2; ++a)
+        visit(nb.points.parent[jl], a, component(nb.points.velocity_scale[jl], a) * dV_dG(a, g));
     }
-    for (int a = 0; a < 2; ++a)
-      visit(q, a, -1.0 * Vec2{T[0][a][0] * g_sum.x + T[0][a][1] * g_sum.y,
-                              T[1][a][0] * g_sum.x + T[1][a][1] * g_sum.y});
+    for (int a = 0; a < 2; ++a) visit(q, a, -dV_dG(a, g_sum));
   };
-  const Mat2& a_i = c.a_inverse[i];
   Vec2 w_sum;
   for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
     const auto j = nb.list.index[k];
-    const Vec2 w = nb.volume(j) * (nb.list.gradW[k] * a_i);
+    const Vec2 w = gradient_weight(nb, c, i, k);
     w_sum += w;
     through_gradient(nb.points.parent[j], nb.points.velocity_scale[j], nb.points.reflect[j], w);
   }
-  through_gradient(self, {1.0, 1.0}, {1.0, 1.0}, -1.0 * w_sum);
+  through_gradient(self, {1.0, 1.0}, {1.0, 1.0}, -w_sum);
 }
 
 }  // namespace isph

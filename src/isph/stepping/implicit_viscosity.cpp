@@ -123,16 +123,21 @@ void PairwiseStepMatrix::assemble(const Neighbourhood& nb, const Correction& c, 
 void StiffBlock::assemble(const Neighbourhood& nb, const Correction& c, const ViscousTerm& term,
                            const std::vector<double>& mu, const std::vector<double>& scale, double threshold) {
   const std::size_t n = nb.points.n_real;
-  members_.clear();
-  local_.assign(n, -1);
-  for (std::size_t i = 0; i < n; ++i) {
+  resize_for_overwrite(local_, n);
+  for_each_particle(n, [&](std::size_t i) {  // 1: stiff, 0: not (numbered below)
     double mu_max = 0.0;
-    for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) mu_max = std::max(mu_max, mu[nb.points.parent[nb.list.index[k]]]);
-    if (scale[i] > 0.0 && scale[i] * mu_max >= threshold) {
+    for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k)
+      mu_max = std::max(mu_max, mu[nb.points.parent[nb.list.index[k]]]);
+    local_[i] = scale[i] > 0.0 && scale[i] * mu_max >= threshold;
+  });
+  members_.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (local_[i] != 0) {
       local_[i] = static_cast<std::int32_t>(members_.size());
       members_.push_back(static_cast<std::int32_t>(i));
+    } else {
+      local_[i] = -1;
     }
-  }
   factorised_ = false;
   if (members_.empty()) return;
   triplets_.clear();
