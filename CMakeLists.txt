@@ -25,6 +25,10 @@ pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # checkpoints (src/isph/r
 find_package(ZLIB REQUIRED)                            # their CRC-32
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# isph neither reads errno after a math function nor traps on floating-point exceptions: without both, sqrt
+# is one instruction and comparisons may be made without branches, which lets loops such as the neighbour
+# build's kernel loop be vectorised. Neither flag changes a value (unlike the rest of -ffast-math).
+add_compile_options(-fno-math-errno -fno-trapping-math)
 if(ISPH_SANITIZE OR ISPH_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

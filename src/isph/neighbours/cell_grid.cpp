@@ -34,6 +34,8 @@ void CellGrid::bin(const std::vector<Vec2>& points) {
   for (std::size_t c = 0; c < n_cells; ++c) cell_start_[c + 1] += cell_start_[c];
   cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) sorted_[cursor_[cell_index_[i]]++] = static_cast<std::int32_t>(i);
+  sorted_position_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) sorted_position_[k] = points[sorted_[k]];
 }
 
 void order_by_cell(const CellGrid& grid, const std::vector<Vec2>& positions, std::vector<std::int32_t>& order) {

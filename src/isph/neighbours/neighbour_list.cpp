@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <cmath>
+
 #include "isph/core/storage.hpp"
 
 namespace isph {
@@ -13,12 +15,20 @@ void NeighbourList::build(const Points& points, const Kernel& kernel, CellGrid& 
   const double support2 = support * support;
   grid.bin(x);
 
+  // The candidates of row i are the slots of the grid's runs around x_i, in order; the points' positions in
+  // slot order (rather than through the slots' indices) let the distance tests stream through memory.
+  const auto& slot_point = grid.sorted();
+  const auto& slot_position = grid.sorted_position();
+
   // Pass 1: count neighbours; pass 2: fill.
   resize_for_overwrite(count_, n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 xi = x[i];
     std::int32_t c = 0;
-    grid.for_each_near(x[i], [&](std::int32_t j) { c += norm2(x[i] - x[j]) < support2; });
+    grid.for_each_run_near(xi, [&](std::int32_t first, std::int32_t last) {
+      for (std::int32_t s = first; s < last; ++s) c += norm2(xi - slot_position[s]) < support2;
+    });
     count_[i] = c;
   }
   resize_for_overwrite(offset, n + 1);
@@ -33,17 +43,27 @@ void NeighbourList::build(const Points& points, const Kernel& kernel, CellGrid& 
     const double cutoff2 = support2;  // a local of the lambda: clang 14 cannot reach support2 from the loop
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
+      // The row's neighbours first, with r_ij in gradW and |r_ij|^2 in W; then the kernel over the row, a
+      // loop without branches.
+      const Vec2 xi = x[i];
       std::int64_t at = offset[i];
-      grid.for_each_near(x[i], [&](std::int32_t j) {
-        const Vec2 rij = x[i] - x[j];
-        const double r2 = norm2(rij);
-        if (r2 >= cutoff2) return;
-        const double r = std::sqrt(r2);
-        index[at] = j;
-        W[at] = k.W(r);
-        gradW[at] = r > 0.0 ? (k.dW(r) / r) * rij : Vec2{};
-        ++at;
+      grid.for_each_run_near(xi, [&](std::int32_t first, std::int32_t last) {
+        for (std::int32_t s = first; s < last; ++s) {
+          const Vec2 rij = xi - slot_position[s];
+          const double r2 = norm2(rij);
+          if (r2 >= cutoff2) continue;
+          index[at] = slot_point[s];
+          W[at] = r2;
+          gradW[at] = rij;
+          ++at;
+        }
       });
+      for (std::int64_t m = offset[i]; m < at; ++m) {
+        const double r = std::sqrt(W[m]);
+        W[m] = k.W(r);
+        const double dW_over_r = k.dW(r) / (r > 0.0 ? r : 1.0);  // the self pair (r = 0) has no gradient
+        gradW[m] = (r > 0.0 ? dW_over_r : 0.0) * gradW[m];
+      }
     }
   });
 }
