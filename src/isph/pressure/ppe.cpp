@@ -36,11 +36,17 @@ std::int32_t distinct_columns(const NeighbourList& list, const Points& points, s
 
 // Merge the (column, value) entries of one row in place: sort by column, add duplicates; returns the count.
 std::int32_t merge_row(std::int32_t* col, double* val, std::int32_t n) {
-  for (std::int32_t a = 1; a < n; ++a)  // insertion sort: rows hold a few dozen entries
-    for (std::int32_t b = a; b > 0 && col[b - 1] > col[b]; --b) {
-      std::swap(col[b - 1], col[b]);
-      std::swap(val[b - 1], val[b]);
+  for (std::int32_t a = 1; a < n; ++a) {  // insertion sort: rows hold a few dozen entries, nearly in order
+    const std::int32_t c = col[a];
+    const double v = val[a];
+    std::int32_t b = a;
+    for (; b > 0 && col[b - 1] > c; --b) {
+      col[b] = col[b - 1];
+      val[b] = val[b - 1];
     }
+    col[b] = c;
+    val[b] = v;
+  }
   std::int32_t out = 0;
   for (std::int32_t a = 0; a < n; ++a) {
     if (out > 0 && col[out - 1] == col[a]) {
