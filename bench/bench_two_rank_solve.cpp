@@ -88,7 +88,7 @@ Timing measure(int resolution, int rank, int ranks) {
     std::fill_n(system.x(), count, 0.0);
     MPI_Barrier(MPI_COMM_WORLD);
     double start = MPI_Wtime();
-    system.rebuild_hierarchy(tolerance, 1000);
+    system.rebuild_hierarchy(tolerance, 1000, isph::AmgSmoother::l1_gauss_seidel);
     MPI_Barrier(MPI_COMM_WORLD);
     setups.push_back(MPI_Wtime() - start);
     start = MPI_Wtime();

@@ -1,6 +1,6 @@
 // The closed box with four still walls after the boundaries became general: a short run of the paper's C100
 // at d/dx = 8 (one thread, one rank, 20 steps of dt_max to t = 2) writes a final snapshot byte for byte equal
-// to the one the code before the change (a6bb252) wrote. The reference is the FNV-1a hash of that file,
+// to the one the code before the change (a6bb252) wrote, with that code's AMG smoother. The reference is the FNV-1a hash of that file,
 // printed by the same hash over the file written by a6bb252's build (positions, velocities, pressure, psi,
 // colour, density, viscosity as binary doubles: any change of one bit changes it).
 #include <gtest/gtest.h>
@@ -23,7 +23,8 @@ TEST(ClosedBox, StillWallsAreBitIdenticalToThePaperCode) {
   const fs::path out = scratch / "out";
   std::vector<std::string> args = quiet_run_args(
       source_dir() / "cases/paper/C100.toml", out,
-      {"numerics.resolution=8", "numerics.ppe_ranks=1", "numerics.end_time=2", "output.snapshot_interval=2"},
+      {"numerics.resolution=8", "numerics.ppe_ranks=1", "numerics.end_time=2", "output.snapshot_interval=2",
+       "numerics.ppe_smoother=symmetric-gauss-seidel"},  // a6bb252's smoother
       /*snapshots=*/true);
   args.insert(args.end(), {"--threads", "1"});
   const RunResult r = run_isph(args, scratch.path());

@@ -273,6 +273,8 @@ std::vector<KeySpec> make_keys() {
       key("ppe_max_iterations", &N::ppe_max_iterations, "", at_least(1), "iterations before the solve fails"),
       key("ppe_amg_reuse", &N::ppe_amg_reuse, "steps", at_least(1),
           "steps one BoomerAMG hierarchy may serve before it is rebuilt (bicgstab-amg); 1: every step"),
+      choice("ppe_smoother", &N::ppe_smoother, amg_smoother_names,
+             "smoother of the BoomerAMG V-cycle (bicgstab-amg)"),
       key("ppe_ranks", &N::ppe_ranks, "", Range{1.0, 64.0, true, true},
           "MPI ranks of the bicgstab-amg solve: this process and ppe_ranks - 1 helper processes"
           " (the Eigen solvers ignore it)"),

@@ -14,6 +14,7 @@ enum class ViscousOperator { nested, pairwise };                               /
 enum class ViscousStep { explicit_euler, backward_euler };                     // notes §10
 enum class RigidWeights { uniform, mass };                                     // notes §6
 enum class LinearSolverKind { bicgstab_amg, bicgstab_ilut, bicgstab_jacobi };  // notes §8
+enum class AmgSmoother { l1_gauss_seidel, symmetric_gauss_seidel };
 
 inline constexpr std::array<Named<KernelKind>, 3> kernel_names{{
     {"quintic", KernelKind::quintic, "quintic spline, support 3h"},
@@ -47,6 +48,12 @@ inline constexpr std::array<Named<LinearSolverKind>, 3> linear_solver_names{{
     {"bicgstab-ilut", LinearSolverKind::bicgstab_ilut, "Eigen BiCGSTAB with incomplete LU (ILUT)"},
     {"bicgstab-jacobi", LinearSolverKind::bicgstab_jacobi, "Eigen BiCGSTAB with a diagonal preconditioner"},
 }};
+inline constexpr std::array<Named<AmgSmoother>, 2> amg_smoother_names{{
+    {"l1-gauss-seidel", AmgSmoother::l1_gauss_seidel,
+     "one forward l1-Gauss-Seidel sweep down the V-cycle and one backward sweep up"},
+    {"symmetric-gauss-seidel", AmgSmoother::symmetric_gauss_seidel,
+     "one symmetric hybrid Gauss-Seidel sweep down and one up (twice the smoothing; isph's up to f43b6c4)"},
+}};
 
 struct Numerics {
   double resolution = 18.0;             // particles per unit length (per diameter of a unit disk), d/dx
@@ -78,6 +85,7 @@ struct Numerics {
   double ppe_tolerance = 1e-8;
   int ppe_max_iterations = 2000;
   int ppe_amg_reuse = 20;     // steps one BoomerAMG hierarchy may serve (1: a new one every step)
+  AmgSmoother ppe_smoother = AmgSmoother::l1_gauss_seidel;  // of the BoomerAMG V-cycle
   int ppe_ranks = 1;          // MPI ranks of the bicgstab-amg solve (this process and ppe_ranks - 1 helpers)
   int reorder_interval = 20;  // steps between reorderings of particles by cell
   int max_steps = 0;          // 0: no limit

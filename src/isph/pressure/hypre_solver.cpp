@@ -38,8 +38,8 @@ void refuse_small_file_size_limit() {
 
 class HypreBiCGSTAB final : public LinearSolver {
  public:
-  HypreBiCGSTAB(double tolerance, int max_iterations, int reuse, int ranks)
-      : tolerance_(tolerance), max_iterations_(max_iterations), max_reuse_(reuse) {
+  HypreBiCGSTAB(double tolerance, int max_iterations, int reuse, int ranks, AmgSmoother smoother)
+      : tolerance_(tolerance), max_iterations_(max_iterations), max_reuse_(reuse), smoother_(smoother) {
     refuse_small_file_size_limit();
     ensure_mpi();
     if (ranks > 1) {
@@ -109,10 +109,10 @@ class HypreBiCGSTAB final : public LinearSolver {
 
  private:
   SolveReport run(const CsrMatrix& A, Vector& x, bool rebuild) {
-    if (ranks_) ranks_->send_solve(x, rebuild, tolerance_, max_iterations_);
+    if (ranks_) ranks_->send_solve(x, rebuild, tolerance_, max_iterations_, smoother_);
     std::copy_n(x.data(), system_->count(), system_->x());
     if (rebuild) {
-      system_->rebuild_hierarchy(tolerance_, max_iterations_);
+      system_->rebuild_hierarchy(tolerance_, max_iterations_, smoother_);
       memory_.solves_on_hierarchy = 0;
       memory_.hierarchy_matrix = A;
     }
@@ -126,6 +126,7 @@ class HypreBiCGSTAB final : public LinearSolver {
   double tolerance_;
   int max_iterations_;
   int max_reuse_;  // steps on one AMG hierarchy at the most
+  AmgSmoother smoother_;
   int size_ = 0;
   std::unique_ptr<SolverRanks> ranks_;   // the helper ranks, if any (declared first: destroyed last)
   std::unique_ptr<HypreSystem> system_;  // this process's rows, reused while the size stays
@@ -136,8 +137,8 @@ class HypreBiCGSTAB final : public LinearSolver {
 }  // namespace
 
 std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterations, int amg_reuse,
-                                                int ranks) {
-  return std::make_unique<HypreBiCGSTAB>(tolerance, max_iterations, amg_reuse, ranks);
+                                                int ranks, AmgSmoother smoother) {
+  return std::make_unique<HypreBiCGSTAB>(tolerance, max_iterations, amg_reuse, ranks, smoother);
 }
 
 }  // namespace isph
@@ -147,7 +148,7 @@ std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterat
 #include "isph/core/errors.hpp"
 
 namespace isph {
-std::unique_ptr<LinearSolver> make_hypre_solver(double, int, int, int) {
+std::unique_ptr<LinearSolver> make_hypre_solver(double, int, int, int, AmgSmoother) {
   throw InputError(
       "numerics.ppe_solver = \"bicgstab-amg\": this isph was built without hypre (libhypre-dev)");
 }

@@ -39,14 +39,22 @@ void ensure_mpi() {
   (void)ready;
 }
 
-HYPRE_Solver make_amg_preconditioner() {
+HYPRE_Solver make_amg_preconditioner(AmgSmoother smoother) {
   HYPRE_Solver amg = nullptr;
   HYPRE_BoomerAMGCreate(&amg);
   HYPRE_BoomerAMGSetCoarsenType(amg, 10);  // HMIS
   HYPRE_BoomerAMGSetInterpType(amg, 6);    // extended+i
   HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
   HYPRE_BoomerAMGSetStrongThreshold(amg, 0.25);
-  HYPRE_BoomerAMGSetRelaxType(amg, 6);  // hybrid symmetric Gauss-Seidel
+  if (smoother == AmgSmoother::l1_gauss_seidel) {
+    // One forward sweep down the V-cycle and one backward sweep up (the cycle stays symmetric): half the
+    // smoothing of a symmetric sweep each way, for about 20 % more BiCGSTAB iterations (docs/performance.md).
+    HYPRE_BoomerAMGSetCycleRelaxType(amg, 13, 1);
+    HYPRE_BoomerAMGSetCycleRelaxType(amg, 14, 2);
+    HYPRE_BoomerAMGSetCycleRelaxType(amg, 9, 3);  // Gaussian elimination on the coarsest level
+  } else {
+    HYPRE_BoomerAMGSetRelaxType(amg, 6);  // hybrid symmetric Gauss-Seidel
+  }
   HYPRE_BoomerAMGSetNumSweeps(amg, 1);
   HYPRE_BoomerAMGSetMaxIter(amg, 1);
   HYPRE_BoomerAMGSetTol(amg, 0.0);
@@ -158,9 +166,9 @@ void HypreSystem::split_rows(const RowBlock& rows) {
   hypre_MatvecCommPkgCreate(A_);
 }
 
-void HypreSystem::rebuild_hierarchy(double tolerance, int max_iterations) {
+void HypreSystem::rebuild_hierarchy(double tolerance, int max_iterations, AmgSmoother smoother) {
   release_solvers();
-  amg_ = make_amg_preconditioner();
+  amg_ = make_amg_preconditioner(smoother);
   HYPRE_BoomerAMGSetup(amg_, reinterpret_cast<HYPRE_ParCSRMatrix>(A_), reinterpret_cast<HYPRE_ParVector>(b_),
                        reinterpret_cast<HYPRE_ParVector>(x_));
   HYPRE_ParCSRBiCGSTABCreate(comm_, &krylov_);

@@ -20,8 +20,8 @@ void ensure_mpi();
 // After MPI_Finalize no hypre object may be destroyed: one that outlives MPI is left to the ending process.
 bool mpi_finalised();
 // The BoomerAMG set-up isph uses as the preconditioner of its pressure solve: one V-cycle, HMIS coarsening,
-// extended+i interpolation, hybrid symmetric Gauss-Seidel.
-HYPRE_Solver make_amg_preconditioner();
+// extended+i interpolation, the smoother named.
+HYPRE_Solver make_amg_preconditioner(AmgSmoother smoother);
 
 // Rows of a compressed-row matrix in global column indices, each with its diagonal first.
 struct RowBlock {
@@ -49,7 +49,7 @@ class HypreSystem {
   // A new BoomerAMG hierarchy on the current matrix. Its coarse levels are kept; every solve puts the
   // matrix it is given in as the fine level (hypre_BoomerAMGSolve sets A_array[0] = A), so nothing of the
   // matrix of the set-up step is used later.
-  void rebuild_hierarchy(double tolerance, int max_iterations);
+  void rebuild_hierarchy(double tolerance, int max_iterations, AmgSmoother smoother);
   SolveReport solve(double tolerance);  // BiCGSTAB from x
 
  private:

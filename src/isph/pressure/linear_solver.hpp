@@ -40,6 +40,7 @@ class LinearSolver {
 // amg_reuse: steps one AMG hierarchy may serve; ranks: MPI ranks of the solve (both bicgstab-amg only: the
 // Eigen solvers run on this process, with its OpenMP threads).
 std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind, double tolerance, int max_iterations,
-                                                 int amg_reuse = 20, int ranks = 1);
+                                                 int amg_reuse = 20, int ranks = 1,
+                                                 AmgSmoother smoother = AmgSmoother::l1_gauss_seidel);
 
 }  // namespace isph

@@ -163,7 +163,7 @@ void SolverRanks::send_rows(const CsrMatrix& A, const Vector& b) {
     const std::int32_t start = A.row_start[first];
     rebased_.resize(static_cast<std::size_t>(count) + 1);
     for (int i = 0; i <= count; ++i) rebased_[i] = A.row_start[first + i] - start;
-    const Command c{Op::rows, n, first, count, rebased_[count], 0, 0, 0.0};
+    const Command c{Op::rows, n, first, count, rebased_[count], 0, 0, AmgSmoother::l1_gauss_seidel, 0.0};
     send_command(c, r);
     MPI_Send(rebased_.data(), count + 1, MPI_INT32_T, r, row_start_tag, comm_);
     MPI_Send(A.column.data() + start, c.entries, MPI_INT32_T, r, column_tag, comm_);
@@ -172,11 +172,12 @@ void SolverRanks::send_rows(const CsrMatrix& A, const Vector& b) {
   }
 }
 
-void SolverRanks::send_solve(const Vector& x, bool rebuild, double tolerance, int max_iterations) {
+void SolverRanks::send_solve(const Vector& x, bool rebuild, double tolerance, int max_iterations,
+                             AmgSmoother smoother) {
   const int n = static_cast<int>(x.size());
   for (int r = 1; r < size_; ++r) {
     const int first = first_row(r, n), count = first_row(r + 1, n) - first;
-    send_command(Command{Op::solve, n, first, count, 0, rebuild ? 1 : 0, max_iterations, tolerance}, r);
+    send_command(Command{Op::solve, n, first, count, 0, rebuild ? 1 : 0, max_iterations, smoother, tolerance}, r);
     MPI_Send(x.data() + first, count, MPI_DOUBLE, r, x_tag, comm_);
   }
 }
@@ -224,7 +225,7 @@ int serve_pressure_solves(int argc, char** argv) {
       system->set_rows({row_start.data(), column.data(), value.data()});
     } else {
       MPI_Recv(system->x(), c.count, MPI_DOUBLE, 0, x_tag, comm, MPI_STATUS_IGNORE);
-      if (c.rebuild) system->rebuild_hierarchy(c.tolerance, c.max_iterations);
+      if (c.rebuild) system->rebuild_hierarchy(c.tolerance, c.max_iterations, c.smoother);
       system->solve(c.tolerance);
       MPI_Send(system->x(), c.count, MPI_DOUBLE, 0, x_tag, comm);
     }

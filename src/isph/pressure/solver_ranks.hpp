@@ -23,6 +23,7 @@ class SolverRanks {
   struct Command {
     Op op = Op::stop;
     int n = 0, first = 0, count = 0, entries = 0, rebuild = 0, max_iterations = 0;
+    AmgSmoother smoother = AmgSmoother::l1_gauss_seidel;
     double tolerance = 0.0;
   };
 
@@ -42,7 +43,7 @@ class SolverRanks {
   // Every helper's rows and right-hand side.
   void send_rows(const CsrMatrix& A, const Vector& b);
   // Start a solve on every helper from its part of x, after a new hierarchy if `rebuild`.
-  void send_solve(const Vector& x, bool rebuild, double tolerance, int max_iterations);
+  void send_solve(const Vector& x, bool rebuild, double tolerance, int max_iterations, AmgSmoother smoother);
   // The helpers' parts of the solution, into x.
   void receive_solution(Vector& x);
   // Whoever calls the members above for one solve holds a HelperWatchdog::Solve of it from before the

@@ -48,7 +48,7 @@ Simulation::Simulation(Model model, std::optional<State> resumed)
       walls_(std::make_unique<MirrorBox>(model_.domain)),
       solver_(make_linear_solver(model_.numerics.ppe_solver, model_.numerics.ppe_tolerance,
                                  model_.numerics.ppe_max_iterations, model_.numerics.ppe_amg_reuse,
-                                 model_.numerics.ppe_ranks)),
+                                 model_.numerics.ppe_ranks, model_.numerics.ppe_smoother)),
       kernel_(model_.numerics.kernel, model_.h()),
       colour_kernel_(model_.numerics.colour_kernel, model_.h()),
       viscous_{model_.numerics.viscous_operator, model_.numerics.viscosity_blending, laplacian_eta2()},
