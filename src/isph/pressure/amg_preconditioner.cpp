@@ -23,7 +23,7 @@ void AmgPreconditioner::build(const CsrMatrix& A) {
     size_ = n;
   }
   system_->set_rows({A.row_start.data(), A.column.data(), A.value.data()});
-  system_->rebuild_hierarchy(0.0, 1);
+  system_->rebuild_hierarchy(0.0, 1, AmgSmoother::symmetric_gauss_seidel);
 }
 
 void AmgPreconditioner::apply(const double* r, double* z) {

@@ -4,7 +4,6 @@
 // The other entries follow in ascending column order, except that the one the diagonal displaced from the
 // front sits in the diagonal's place.
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 namespace isph {
@@ -22,11 +21,17 @@ struct CsrMatrix {
 // Value: double, or a small vector type (the two components of a vector equation's rows).
 template <class Value>
 std::int32_t merge_row_entries(std::int32_t* col, Value* val, std::int32_t n) {
-  for (std::int32_t a = 1; a < n; ++a)  // insertion sort: rows hold a few dozen entries
-    for (std::int32_t b = a; b > 0 && col[b - 1] > col[b]; --b) {
-      std::swap(col[b - 1], col[b]);
-      std::swap(val[b - 1], val[b]);
+  for (std::int32_t a = 1; a < n; ++a) {  // insertion sort: rows hold a few dozen entries, nearly in order
+    const std::int32_t c = col[a];
+    const Value v = val[a];
+    std::int32_t b = a;
+    for (; b > 0 && col[b - 1] > c; --b) {  // shift, not swap: the swaps stalled the processor
+      col[b] = col[b - 1];
+      val[b] = val[b - 1];
     }
+    col[b] = c;
+    val[b] = v;
+  }
   std::int32_t out = 0;
   for (std::int32_t a = 0; a < n; ++a) {
     if (out > 0 && col[out - 1] == col[a]) {
