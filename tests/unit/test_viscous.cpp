@@ -240,7 +240,7 @@ struct ImplicitCase {
     };
     std::vector<Vec2> u = b;
     const double h = smoothing_length(cloud);
-    ImplicitViscosity solver(preconditioner, 1e-10, 1000, h * h);
+    ImplicitViscosity solver(preconditioner, 1e-10, 1000, h * h, 3000);
     solver.prepare(cloud.nb(), cloud.correction, term, mu, scale);
     report = solver.solve(V, scale, b, u);
     return u;
@@ -417,7 +417,7 @@ TEST(StiffBlock, WithEveryRowIsTheBackwardEulerOperator) {
     ViscousTerm term{form, Blending::harmonic, eta2(cloud)};
     term.find_wall_band(cloud.nb());
     StiffBlock block;
-    block.assemble(cloud.nb(), cloud.correction, term, mu, scale, 0.0);
+    block.assemble(cloud.nb(), cloud.correction, term, mu, scale, 0.0, n);
     ASSERT_TRUE(block.usable());
     ASSERT_EQ(block.members().size(), n);
     Eigen::VectorXd x(2 * n);
@@ -442,6 +442,43 @@ TEST(StiffBlock, WithEveryRowIsTheBackwardEulerOperator) {
               << " of " << size << ", " << block.matrix().nonZeros() / (2 * n) << " entries a row\n";
     EXPECT_LT(worst, 1e-12 * size);
   }
+}
+
+// The block takes at most its size, the stiffest rows first: of a disk of mu = 100 in fluid that is itself
+// stiff, the rows that see the disk; rows tied at the cut are all left out, so a uniformly stiff box (a
+// fluid at low Re) gets no block at all, not a huge one.
+TEST(StiffBlock, HoldsAtMostItsSizeTheStiffestRowsFirst) {
+  const test::Cloud cloud(test::layout_positions(test::box_case(2.0, 2.0, 8.0, Layout::rings,
+                                                                test::disk({1.0, 1.0}, 1.0))),
+                          2.0, 2.0, 1.0 / 8.0, KernelKind::quintic, kDetMin);
+  const std::size_t n = cloud.size();
+  const double h2 = std::pow(smoothing_length(cloud), 2);
+  std::vector<double> mu(n, 1.0), scale(n, 10.0 * h2);  // s mu / h^2 = 10 in the fluid
+  std::size_t disk = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (norm(cloud.points.position[i] - Vec2{1.0, 1.0}) < 0.5) {
+      mu[i] = 100.0;
+      ++disk;
+    }
+  ViscousTerm term{ViscousOperator::nested, Blending::harmonic, eta2(cloud)};
+  term.find_wall_band(cloud.nb());
+  StiffBlock block;
+  block.assemble(cloud.nb(), cloud.correction, term, mu, scale, h2, n);
+  EXPECT_EQ(block.members().size(), n);  // every row is stiff
+  block.assemble(cloud.nb(), cloud.correction, term, mu, scale, h2, n / 2);
+  ASSERT_TRUE(block.usable());
+  EXPECT_LE(block.members().size(), n / 2);
+  EXPECT_GT(block.members().size(), disk);  // the disk and its shell
+  for (const auto i : block.members()) {  // each sees the disk's viscosity
+    double mu_max = 0.0;
+    for (auto k = cloud.list.begin(static_cast<std::size_t>(i)); k < cloud.list.end(static_cast<std::size_t>(i)); ++k)
+      mu_max = std::max(mu_max, mu[static_cast<std::size_t>(cloud.points.parent[cloud.list.index[k]])]);
+    EXPECT_EQ(mu_max, 100.0);
+  }
+  std::fill(mu.begin(), mu.end(), 1.0);
+  block.assemble(cloud.nb(), cloud.correction, term, mu, scale, h2, n / 2);
+  EXPECT_TRUE(block.members().empty());
+  EXPECT_FALSE(block.usable());
 }
 
 // The implicit solve of the nested form reaches the same u* with every preconditioner, and with the stiff

@@ -253,6 +253,8 @@ std::vector<KeySpec> make_keys() {
           "relative residual of the implicit viscous solve"),
       key("viscous_max_iterations", &N::viscous_max_iterations, "", at_least(1),
           "iterations before the implicit viscous solve fails"),
+      key("viscous_block_size", &N::viscous_block_size, "", at_least(0),
+          "the most particles in the stiff block of the implicit viscous solve"),
       choice("rigid_weights", &N::rigid_weights, rigid_weight_names, "weights of the rigid projection"),
       key("cfl", &N::cfl, "", Range{0.0, 1.0, false, true}, "dt <= cfl h / u_max"),
       key("force_number", &N::force_number, "", positive, "dt <= force_number sqrt(h / |f|max)"),

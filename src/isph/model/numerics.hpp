@@ -80,6 +80,7 @@ struct Numerics {
   WallBand viscous_wall_band = WallBand::pairwise;  // of the nested form (docs/decisions.md)
   ViscousStep viscous_step = ViscousStep::explicit_euler;
   ViscousPreconditioner viscous_preconditioner = ViscousPreconditioner::stiff_block;  // of the implicit step
+  int viscous_block_size = 3000;  // the most particles in the stiff block (stiff-block preconditioner)
   double viscous_tolerance = 1e-8;  // relative residual of the implicit viscous solve
   int viscous_max_iterations = 500;
   RigidWeights rigid_weights = RigidWeights::uniform;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <functional>
 
 #include "isph/core/parallel.hpp"
 #include "isph/core/storage.hpp"
@@ -121,23 +122,34 @@ void PairwiseStepMatrix::assemble(const Neighbourhood& nb, const Correction& c, 
 }
 
 void StiffBlock::assemble(const Neighbourhood& nb, const Correction& c, const ViscousTerm& term,
-                           const std::vector<double>& mu, const std::vector<double>& scale, double threshold) {
+                           const std::vector<double>& mu, const std::vector<double>& scale, double threshold,
+                           std::size_t max_members) {
   const std::size_t n = nb.points.n_real;
-  resize_for_overwrite(local_, n);
-  for_each_particle(n, [&](std::size_t i) {  // 1: stiff, 0: not (numbered below)
+  resize_for_overwrite(stiffness_, n);
+  for_each_particle(n, [&](std::size_t i) {  // s_i max_j mu_j over the row
     double mu_max = 0.0;
     for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k)
       mu_max = std::max(mu_max, mu[nb.points.parent[nb.list.index[k]]]);
-    local_[i] = scale[i] > 0.0 && scale[i] * mu_max >= threshold;
+    stiffness_[i] = scale[i] * mu_max;
   });
+  // More stiff rows than the block may hold: only those stiffer than the (max_members + 1)-th stiffest (so a
+  // uniformly stiff box, a fluid at low Re, gets none and stays with Jacobi).
+  const auto stiff_rows = static_cast<std::size_t>(
+      std::count_if(stiffness_.begin(), stiffness_.end(), [&](double v) { return v >= threshold; }));
+  double above = 0.0;  // select v >= threshold, or v > above where the block would be too large
+  if (stiff_rows > max_members) {
+    ordered_ = stiffness_;
+    std::nth_element(ordered_.begin(), ordered_.begin() + static_cast<std::ptrdiff_t>(max_members), ordered_.end(),
+                     std::greater<>());
+    above = ordered_[max_members];
+  }
   members_.clear();
-  for (std::size_t i = 0; i < n; ++i)
-    if (local_[i] != 0) {
-      local_[i] = static_cast<std::int32_t>(members_.size());
-      members_.push_back(static_cast<std::int32_t>(i));
-    } else {
-      local_[i] = -1;
-    }
+  resize_for_overwrite(local_, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool stiff = stiffness_[i] > 0.0 && stiffness_[i] >= threshold && (stiff_rows <= max_members || stiffness_[i] > above);
+    local_[i] = stiff ? static_cast<std::int32_t>(members_.size()) : -1;
+    if (stiff) members_.push_back(static_cast<std::int32_t>(i));
+  }
   factorised_ = false;
   if (members_.empty()) return;
   triplets_.clear();
@@ -188,7 +200,8 @@ void ImplicitViscosity::prepare(const Neighbourhood& nb, const Correction& c, co
     const double d = term.diagonal(nb, c, mu, i);
     inverse_diagonal_[2 * i] = inverse_diagonal_[2 * i + 1] = 1.0 / (1.0 + scale[i] * std::max(d, 0.0));
   });
-  if (preconditioner_ == ViscousPreconditioner::stiff_block) stiff_.assemble(nb, c, term, mu, scale, stiff_threshold_);
+  if (preconditioner_ == ViscousPreconditioner::stiff_block)
+    stiff_.assemble(nb, c, term, mu, scale, stiff_threshold_, max_block_);
 }
 
 ViscousSolveReport ImplicitViscosity::solve(const Term& V, const std::vector<double>& scale,

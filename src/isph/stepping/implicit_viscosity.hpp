@@ -45,11 +45,13 @@ struct PairwiseStepMatrix {
 
 // The stiff rows' own block of I - s V: the rows whose viscous part outweighs the identity, s_i mu_j >=
 // threshold for some neighbour j, exact (ViscousTerm::linearised_row), restricted to the stiff columns and
-// factorised by sparse LU. In a settling body these are the solid and one support of fluid around it.
+// factorised by sparse LU. In a settling body these are the solid and one support of fluid around it. At
+// most max_members rows, the stiffest: the factorisation grows faster than the block (a whole box of fluid
+// at Re = 1 is stiff, and its LU would take gigabytes).
 class StiffBlock {
  public:
   void assemble(const Neighbourhood& nb, const Correction& c, const ViscousTerm& term, const std::vector<double>& mu,
-                const std::vector<double>& scale, double threshold);
+                const std::vector<double>& scale, double threshold, std::size_t max_members);
   // Whether it holds rows and its factorisation succeeded.
   bool usable() const { return !members_.empty() && factorised_; }
   // z_S = A_SS^{-1} r_S on the stiff unknowns; the others of z are left as they are.
@@ -60,6 +62,7 @@ class StiffBlock {
 
  private:
   std::vector<std::int32_t> members_, local_;  // local_: the index in members_, -1 outside
+  std::vector<double> stiffness_, ordered_;     // s_i max_j mu_j, and a copy for the selection
   std::vector<Eigen::Triplet<double>> triplets_;
   Eigen::SparseMatrix<double> A_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
@@ -72,13 +75,15 @@ class ImplicitViscosity {
   // div_tau = V(u) at every real particle.
   using Term = std::function<void(const std::vector<Vec2>& u, std::vector<Vec2>& div_tau)>;
 
-  // stiff_threshold: s mu at and above which a row is stiff (stiff-block), h^2 in a run.
+  // stiff_threshold: s mu at and above which a row is stiff (stiff-block), h^2 in a run; max_block: the
+  // most rows the stiff block takes.
   ImplicitViscosity(ViscousPreconditioner preconditioner, double tolerance, int max_iterations,
-                    double stiff_threshold)
+                    double stiff_threshold, std::size_t max_block)
       : preconditioner_(preconditioner),
         tolerance_(tolerance),
         max_iterations_(max_iterations),
-        stiff_threshold_(stiff_threshold) {}
+        stiff_threshold_(stiff_threshold),
+        max_block_(max_block) {}
 
   // This step's preconditioner for the scales s_i (0 in a Dirichlet row), from the pairwise form with the
   // term's blending and eta.
@@ -93,6 +98,7 @@ class ImplicitViscosity {
   double tolerance_;
   int max_iterations_;
   double stiff_threshold_;
+  std::size_t max_block_;
   std::vector<Vec2> in_, out_;  // V's argument and value, reused between products
   Eigen::VectorXd b_, x_, inverse_diagonal_;
   PairwiseStepMatrix pairwise_;

@@ -54,7 +54,8 @@ Simulation::Simulation(Model model, std::optional<State> resumed)
       viscous_{model_.numerics.viscous_operator, model_.numerics.viscosity_blending, laplacian_eta2(),
                model_.numerics.viscous_wall_band},
       implicit_viscosity_(model_.numerics.viscous_preconditioner, model_.numerics.viscous_tolerance,
-                          model_.numerics.viscous_max_iterations, model_.h() * model_.h()),
+                          model_.numerics.viscous_max_iterations, model_.h() * model_.h(),
+                          static_cast<std::size_t>(model_.numerics.viscous_block_size)),
       contact_(model_.contact, model_.dx(), model_.fluid.reynolds, model_.domain) {
   if (colour_kernel_.support() > kernel_.support() + 1e-12)
     throw InputError("numerics.colour_kernel: its support must not exceed that of numerics.kernel");
