@@ -47,12 +47,13 @@ struct Cloud {
     list.build(points, kernel, grid);
     psi.assign(points.n_real, 0.0);
     for (std::size_t i = 0; i < points.n_real; ++i) psi[i] = number_density(nb(), i);
+    point_volumes(points, psi, volumes);
     compute_correction(nb(), det_min, correction);
   }
   Cloud(const Cloud&) = delete;
   Cloud& operator=(const Cloud&) = delete;
 
-  Neighbourhood nb() const { return {list, points, psi}; }
+  Neighbourhood nb() const { return {list, points, psi, volumes}; }
   std::size_t size() const { return points.n_real; }
   double support() const { return kernel.support(); }
   // Distance from real particle i to the nearest side.
@@ -77,6 +78,7 @@ struct Cloud {
   CellGrid grid;
   NeighbourList list;
   std::vector<double> psi;
+  std::vector<double> volumes;  // of every point, point_volumes
   Correction correction;
 };
 

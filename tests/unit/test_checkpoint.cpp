@@ -120,7 +120,9 @@ TEST_F(CheckpointFile, EveryDamagedOrForeignFileIsRefusedSayingWhy) {
   EXPECT_NE(refusal(dir_ / "corrupt.h5").find("corrupt"), std::string::npos) << refusal(dir_ / "corrupt.h5");
 
   std::string other_version = bytes;
-  other_version.replace(other_version.find("format 1"), 8, "format 7");
+  const std::string this_format = "format " + std::to_string(checkpoint_format);
+  ASSERT_NE(other_version.find(this_format), std::string::npos);
+  other_version.replace(other_version.find(this_format), this_format.size(), "format 7");
   write_bytes(dir_ / "version.h5", other_version);
   EXPECT_NE(refusal(dir_ / "version.h5").find("format version 7"), std::string::npos)
       << refusal(dir_ / "version.h5");

@@ -46,7 +46,7 @@ std::vector<Vec2> viscous_term(const test::Cloud& cloud, ViscousOperator form, c
                                const std::vector<double>& mu, WallBand band = WallBand::pairwise) {
   ViscousTerm term{form, Blending::harmonic, eta2(cloud), band};
   term.find_wall_band(cloud.nb());
-  std::vector<Mat2> G(cloud.size());
+  ViscousWorkspace G;
   std::vector<Vec2> out(cloud.size());
   term.apply(cloud.nb(), cloud.correction, u, mu, G, out);
   return out;
@@ -233,7 +233,7 @@ struct ImplicitCase {
                                   ViscousPreconditioner preconditioner = ViscousPreconditioner::jacobi) {
     ViscousTerm term{form, Blending::harmonic, eta2(cloud)};
     term.find_wall_band(cloud.nb());
-    std::vector<Mat2> G(cloud.size());
+    ViscousWorkspace G;
     std::vector<double> scale(cloud.size(), dt);
     const ImplicitViscosity::Term V = [&](const std::vector<Vec2>& v, std::vector<Vec2>& out) {
       term.apply(cloud.nb(), cloud.correction, v, mu, G, out);
@@ -372,7 +372,7 @@ TEST(PairwiseStepMatrix, IsTheBackwardEulerOperatorOfThePairwiseForm) {
     matrix.assemble(cloud.nb(), cloud.correction, term, mu, scale);
     const CsrMatrix& A = matrix.A;
     ASSERT_EQ(A.rows(), static_cast<std::int32_t>(2 * n));
-    std::vector<Mat2> G(n);
+    ViscousWorkspace G;
     std::vector<Vec2> Vu(n), V0(n);
     term.apply(cloud.nb(), cloud.correction, u, mu, G, Vu);
     term.apply(cloud.nb(), cloud.correction, zero, mu, G, V0);
@@ -427,7 +427,7 @@ TEST(StiffBlock, WithEveryRowIsTheBackwardEulerOperator) {
       x[2 * k + 1] = v.y;
     }
     const Eigen::VectorXd Ax = block.matrix() * x;
-    std::vector<Mat2> G(n);
+    ViscousWorkspace G;
     std::vector<Vec2> Vu(n), V0(n);
     term.apply(cloud.nb(), cloud.correction, u, mu, G, Vu);
     term.apply(cloud.nb(), cloud.correction, zero, mu, G, V0);

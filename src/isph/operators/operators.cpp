@@ -4,6 +4,11 @@
 
 namespace isph {
 
+void point_volumes(const Points& points, const std::vector<double>& psi, std::vector<double>& volumes) {
+  volumes.resize(points.size());
+  for_each_particle(points.size(), [&](std::size_t j) { volumes[j] = 1.0 / psi[points.parent[j]]; });
+}
+
 void compute_correction(const Neighbourhood& nb, double det_min, Correction& c) {
   const std::size_t n = nb.points.n_real;
   c.a_inverse.resize(n);

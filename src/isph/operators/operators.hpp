@@ -13,9 +13,10 @@ namespace isph {
 struct Neighbourhood {
   const NeighbourList& list;
   const Points& points;
-  const std::vector<double>& psi;  // number density of the real particles
+  const std::vector<double>& psi;     // number density of the real particles
+  const std::vector<double>& volumes;  // V_j = 1 / psi of j's parent, for every point (point_volumes)
 
-  double volume(std::int32_t j) const { return 1.0 / psi[points.parent[j]]; }
+  double volume(std::int32_t j) const { return volumes[static_cast<std::size_t>(j)]; }
   Vec2 r_ij(std::size_t i, std::int32_t j) const { return points.position[i] - points.position[j]; }
   // W_ij of another kernel than the list's, evaluated from the distance.
   template <class K>
@@ -30,6 +31,10 @@ inline double number_density(const Neighbourhood& nb, std::size_t i) {
   for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) psi += nb.list.W[k];
   return psi;
 }
+
+// The volume V_j = 1 / psi of every point, an image taking its parent's: the sums' weights, computed once
+// after psi (so that no pair divides).
+void point_volumes(const Points& points, const std::vector<double>& psi, std::vector<double>& volumes);
 
 // The corrective tensor of particle i: its inverse (for Eq. 18) and the Laplacian factor of Eq. (20).
 struct Correction {
@@ -60,10 +65,12 @@ inline Vec2 gradient(const Neighbourhood& nb, const Correction& c, const std::ve
 // Eq. (18) for a vector: G^{mk} = du^m/dx^k = B a^{-1}, B^{ml} = sum_j V_j (u_j - u_i)^m dW/dx^l.
 inline Mat2 vector_gradient(const Neighbourhood& nb, const Correction& c, const std::vector<Vec2>& u,
                             std::size_t i) {
+  const auto n_real = static_cast<std::int32_t>(nb.points.n_real);
   Mat2 B;
   for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
     const auto j = nb.list.index[k];
-    B += nb.volume(j) * Mat2::outer(nb.points.velocity_at(u, j) - u[i], nb.list.gradW[k]);
+    const Vec2 u_j = j < n_real ? u[j] : nb.points.velocity_at(u, j);  // a real point: S = 1, b = 0
+    B += nb.volume(j) * Mat2::outer(u_j - u[i], nb.list.gradW[k]);
   }
   return B * c.a_inverse[i];
 }

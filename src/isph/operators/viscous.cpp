@@ -5,15 +5,21 @@
 namespace isph {
 
 void ViscousTerm::apply(const Neighbourhood& nb, const Correction& c, const std::vector<Vec2>& u,
-                        const std::vector<double>& mu, std::vector<Mat2>& G,
+                        const std::vector<double>& mu, ViscousWorkspace& w,
                         std::vector<Vec2>& div_tau) const {
   const std::size_t n = nb.points.n_real;
   if (form == ViscousOperator::nested) {
-    for_each_particle(n, [&](std::size_t i) { G[i] = vector_gradient(nb, c, u, i); });
+    w.grad_u.resize(n);
+    w.stress.resize(n);
+    for_each_particle(n, [&](std::size_t i) {
+      const Mat2 G = vector_gradient(nb, c, u, i);
+      w.grad_u[i] = G;
+      w.stress[i] = mu[i] * (G + G.transpose());  // Eq. (3)
+    });
     const bool banded = in_wall_band_.size() == n;
     for_each_particle(n, [&](std::size_t i) {
       div_tau[i] = banded && in_wall_band_[i] ? pairwise_viscous_term(nb, c, u, mu, blending, eta2, i)
-                                              : nested_viscous_divergence(nb, c, G, mu, i);
+                                              : nested_viscous_divergence(nb, c, w, mu, i);
     });
   } else {
     for_each_particle(n, [&](std::size_t i) {

@@ -15,16 +15,22 @@ inline Mat2 stress_at(const Neighbourhood& nb, const std::vector<Mat2>& G, const
   return mu[nb.points.parent[j]] * (g + g.transpose());
 }
 
-// Nested form: corrected divergence of tau, each row of tau a vector field; G holds grad u of every real
-// particle (first pass), this is the second pass.
-inline Vec2 nested_viscous_divergence(const Neighbourhood& nb, const Correction& c, const std::vector<Mat2>& G,
+// The nested form's first pass over the real particles: grad u (Eq. 18) and the stress of Eq. (3).
+struct ViscousWorkspace {
+  std::vector<Mat2> grad_u;
+  std::vector<Mat2> stress;  // tau_i = mu_i (G_i + G_i^T); an image's is built from grad_u, stress_at
+};
+
+// Nested form: corrected divergence of tau, each row of tau a vector field; the workspace holds grad u and tau
+// of every real particle (first pass), this is the second pass.
+inline Vec2 nested_viscous_divergence(const Neighbourhood& nb, const Correction& c, const ViscousWorkspace& w,
                                       const std::vector<double>& mu, std::size_t i) {
-  const auto self = static_cast<std::int32_t>(i);
-  const Mat2 tau_i = stress_at(nb, G, mu, self);
+  const Mat2 tau_i = w.stress[i];
+  const auto n_real = static_cast<std::int32_t>(nb.points.n_real);
   Mat2 Bx, By;  // B_m^{kl} = sum_j V_j (tau_j - tau_i)^{mk} dW/dx^l for rows m = x, y
   for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
     const auto j = nb.list.index[k];
-    const Mat2 dtau = stress_at(nb, G, mu, j) - tau_i;
+    const Mat2 dtau = (j < n_real ? w.stress[j] : stress_at(nb, w.grad_u, mu, j)) - tau_i;
     const double v = nb.volume(j);
     Bx += v * Mat2::outer({dtau.xx, dtau.xy}, nb.list.gradW[k]);
     By += v * Mat2::outer({dtau.yx, dtau.yy}, nb.list.gradW[k]);
@@ -46,8 +52,8 @@ inline Vec2 pairwise_viscous_term(const Neighbourhood& nb, const Correction& c, 
                           [&](std::int32_t p) { return pair_viscosity(blending, mu[i], mu[p]); });
 }
 
-// The viscous term div tau of every real particle for the velocity field u, in the chosen form; G is the
-// workspace of the nested form's first pass (grad u).
+// The viscous term div tau of every real particle for the velocity field u, in the chosen form; the
+// workspace holds the nested form's first pass.
 //
 // The wall band: the rows whose support meets a mirror image (a wall's, not a periodic copy). Up to the
 // walls the nested form has growing modes there (the images' G' = S G R and the half-empty corrective
@@ -70,7 +76,7 @@ struct ViscousTerm {
   }
 
   void apply(const Neighbourhood& nb, const Correction& c, const std::vector<Vec2>& u,
-             const std::vector<double>& mu, std::vector<Mat2>& G, std::vector<Vec2>& div_tau) const;
+             const std::vector<double>& mu, ViscousWorkspace& w, std::vector<Vec2>& div_tau) const;
   // Row i of the linear part of V as derivatives: visit(r, a, d) with d = (dV_i^x, dV_i^y) / du_r^a, for r
   // a real particle and a component a (0: x, 1: y); a column may be visited more than once (the entry is
   // the sum). The nested form by the chain rule through grad u, a two-support stencil; the pairwise form

@@ -23,6 +23,8 @@ struct ParticleSet {
   std::vector<std::int32_t> phase;     // fluid_phase or the index of the body
   std::vector<std::int32_t> id;        // index at creation, stable under reordering
   std::vector<Vec2> body_offset;       // a solid particle's offset from its body centre at theta = 0
+  std::vector<Vec2> div_tau;           // the viscous term of the last predictor (at u*, implicit): the next
+                                       // implicit solve's starting guess, so kept in checkpoints
 
   std::size_t size() const { return position.size(); }
   bool is_solid(std::size_t i) const { return phase[i] != fluid_phase; }
@@ -44,6 +46,7 @@ struct ParticleSet {
     f("phase", phase, true);
     f("id", id, true);
     f("body_offset", body_offset, false);
+    f("div_tau", div_tau, false);
   }
   template <class F>
   void for_each_field(F&& f) const {

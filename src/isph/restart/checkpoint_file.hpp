@@ -22,7 +22,7 @@
 
 namespace isph {
 
-inline constexpr int checkpoint_format = 1;
+inline constexpr int checkpoint_format = 2;  // 2: the particle field div_tau
 
 // The checkpoints of a run folder, and the name of the one written at a step (names sort by step).
 std::filesystem::path checkpoint_folder(const std::filesystem::path& run_directory);

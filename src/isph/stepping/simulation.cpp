@@ -108,8 +108,8 @@ Simulation::Simulation(Model model, std::optional<State> resumed)
   u_star_.resize(n);
   u_new_.resize(n);
   shift_.resize(n);
-  grad_u_.resize(n);
-  div_tau_.resize(n);
+  viscous_workspace_.grad_u.resize(n);
+  viscous_workspace_.stress.resize(n);
   if (model_.numerics.viscous_step == ViscousStep::backward_euler) {
     predictor_rhs_.resize(n);
     wall_term_.resize(n);
@@ -189,6 +189,7 @@ void Simulation::update_phases() {
   auto& particles = state_.particles;
   for_each_particle(points_.n_real,
                     [&](std::size_t i) { particles.number_density[i] = number_density(nb, i); });
+  point_volumes(points_, particles.number_density, point_volumes_);
   compute_correction(nb, model_.numerics.tensor_det_min, correction_);
   const auto& num = model_.numerics;
   blend_phases(nb, colour_kernel_, model_.bodies, num.viscosity_blending, num.density_blending, particles);
@@ -214,21 +215,22 @@ ViscousSolveReport Simulation::predict(double dt) {
   const auto& u = state_.particles.velocity;
   const auto& mu = state_.particles.viscosity;
   const auto& rho = state_.particles.density;
+  auto& div_tau = state_.particles.div_tau;
   const double re = model_.fluid.reynolds;
   const std::size_t n = state_.particles.size();
   auto body_force = [&](std::size_t i) { return model_.forcing.acceleration(rho[i]); };
 
   ViscousSolveReport report{true, 0, 0.0};
   if (model_.numerics.viscous_step == ViscousStep::explicit_euler) {
-    viscous_.apply(nb, correction_, u, mu, grad_u_, div_tau_);
+    viscous_.apply(nb, correction_, u, mu, viscous_workspace_, div_tau);
     for_each_particle(n, [&](std::size_t i) {
-      u_star_[i] = u[i] + dt * ((1.0 / (rho[i] * re)) * div_tau_[i] + body_force(i));  // Eq. (13)
+      u_star_[i] = u[i] + dt * ((1.0 / (rho[i] * re)) * div_tau[i] + body_force(i));  // Eq. (13)
     });
   } else {
     for_each_particle(n, [&](std::size_t i) {
       predictor_rhs_[i] = u[i] + dt * body_force(i);
       viscous_scale_[i] = dt / (rho[i] * re);
-      u_star_[i] = u[i];  // starting guess
+      u_star_[i] = predictor_rhs_[i] + viscous_scale_[i] * div_tau[i];  // starting guess: the last step's div tau
     });
     // A held body is a Dirichlet boundary of the solve: its rows read u* = its rigid velocity at t + dt.
     for (std::size_t b = 0; b < state_.bodies.size(); ++b) {
@@ -244,22 +246,29 @@ ViscousSolveReport Simulation::predict(double dt) {
     // solve takes the linear part V and moves s c to the right-hand side.
     if (points_.affine) {
       std::fill(u_new_.begin(), u_new_.end(), Vec2{});
-      viscous_.apply(nb, correction_, u_new_, mu, grad_u_, wall_term_);
+      viscous_.apply(nb, correction_, u_new_, mu, viscous_workspace_, wall_term_);
       for_each_particle(n, [&](std::size_t i) { predictor_rhs_[i] += viscous_scale_[i] * wall_term_[i]; });
     }
-    const ImplicitViscosity::Term V = [&](const std::vector<Vec2>& v, std::vector<Vec2>& div_tau) {
-      viscous_.apply(nb, correction_, v, mu, grad_u_, div_tau);
-      if (points_.affine) for_each_particle(n, [&](std::size_t i) { div_tau[i] -= wall_term_[i]; });
+    const ImplicitViscosity::Term V = [&](const std::vector<Vec2>& v, std::vector<Vec2>& Vv) {
+      viscous_.apply(nb, correction_, v, mu, viscous_workspace_, Vv);
+      if (points_.affine) for_each_particle(n, [&](std::size_t i) { Vv[i] -= wall_term_[i]; });
     };
     // Eq. (13) with div tau at u*: (I - dt/(rho Re) V) u* = u^n + dt f (+ s c).
     implicit_viscosity_.prepare(nb, correction_, viscous_, mu, viscous_scale_);
     report = implicit_viscosity_.solve(V, viscous_scale_, predictor_rhs_, u_star_);
-    if (!state_.bodies.empty()) viscous_.apply(nb, correction_, u_star_, mu, grad_u_, div_tau_);  // at u*
+    // div tau at u* for the body loads. The solved equation gives it, to the solve's tolerance, where s > 0:
+    // div tau = (u* - u^n - dt f) / s (the wall term included); a held body's rows (s = 0) need the operator.
+    if (std::any_of(model_.bodies.begin(), model_.bodies.end(), [](const BodySpec& b) { return b.held(); }))
+      viscous_.apply(nb, correction_, u_star_, mu, viscous_workspace_, div_tau);
+    else
+      for_each_particle(n, [&](std::size_t i) {
+        div_tau[i] = (1.0 / viscous_scale_[i]) * (u_star_[i] - u[i] - dt * body_force(i));
+      });
   }
   // The viscous load on each body: sum m_j div(tau)_j / (rho_j Re) over its particles.
   for_each_body(state_.bodies.size(), [&](std::size_t b) {
     loads_[b] = load_of(state_.bodies[b], state_.particles, model_.domain,
-                        [&](std::int32_t j) { return (1.0 / (rho[j] * re)) * div_tau_[j]; });
+                        [&](std::int32_t j) { return (1.0 / (rho[j] * re)) * div_tau[j]; });
   });
   project_bodies(u_star_, false, state_.time + dt);
   apply_contact(dt);

@@ -91,7 +91,9 @@ class Simulation {
   double laplacian_eta2() const { return model_.numerics.laplacian_eta2 * model_.h() * model_.h(); }
   void set_initial_velocity();
   void set_initial_body_motion();
-  Neighbourhood neighbourhood() const { return {neighbours_, points_, state_.particles.number_density}; }
+  Neighbourhood neighbourhood() const {
+    return {neighbours_, points_, state_.particles.number_density, point_volumes_};
+  }
 
   Model model_;
   State state_;
@@ -114,9 +116,10 @@ class Simulation {
   NeighbourList neighbours_;
   Correction correction_;
   PressureSystem ppe_;
-  std::vector<Vec2> u_star_, u_new_, shift_, div_tau_, predictor_rhs_, wall_term_;
-  std::vector<Mat2> grad_u_;
+  std::vector<Vec2> u_star_, u_new_, shift_, predictor_rhs_, wall_term_;
+  ViscousWorkspace viscous_workspace_;  // the nested form's first pass
   std::vector<double> viscous_scale_;
+  std::vector<double> point_volumes_;  // V_j of every point, after psi (update_phases)
   Vector rhs_, p_;
   std::vector<BodyState> bodies_before_;
   std::vector<RigidMotion> motions_;
