@@ -16,6 +16,7 @@ import concurrent.futures
 import csv
 import json
 import math
+import os
 import pathlib
 import subprocess
 import sys
@@ -28,7 +29,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-ISPH = ROOT / "build" / "isph"
+# The binary the runs use: build/isph, or $ISPH (a copy, so that build/ can be rebuilt while a study runs).
+ISPH = pathlib.Path(os.environ.get("ISPH", ROOT / "build" / "isph"))
 CASES = ["C1", "C3", "C10", "C30", "C100", "C300", "C1000", "C100A"]
 # Rows below Table 2: a case with one setting changed, beside the paper's value of that case.
 TABLE2_VARIANTS = {  # row: (case, overrides)
