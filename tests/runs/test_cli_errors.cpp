@@ -183,6 +183,9 @@ TEST_F(CliErrors, BadContactParametersNameTheirKeys) {
   expect_input_error(c100(), {"contact.model=spring_dashpot", "contact.restitution=1.5"},
                      {"contact.restitution", "out of range"});
   expect_input_error(c100(), {"contact.restitution=0.5"}, {"contact.restitution", "does not belong"});
+  expect_input_error(c100(), {"contact.model=spring_dashpot", "contact.friction=-0.1"},
+                     {"contact.friction", "out of range"});
+  expect_input_error(c100(), {"contact.friction=0.3"}, {"contact.friction", "does not belong"});
   expect_input_error(c100(), {"contact.stifness=1e-3"}, {"contact.stifness", "stiffness"});
 }
 

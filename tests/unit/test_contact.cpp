@@ -1,6 +1,8 @@
 // The contact laws against their formulas (docs/decisions.md "Contact"), the force the sub-stepped dynamics
 // applies for every pair of shapes against the law at the exact gap, and the dynamics of bodies colliding
-// with no fluid: momentum kept, energy kept by the repulsion and lost to e^2 by the spring-dashpot.
+// with no fluid: momentum kept, energy kept by the repulsion and lost to e^2 by the spring-dashpot; the
+// spring-dashpot's friction (Eq. C4): its formula, an oblique collision that keeps both momenta, and a disk
+// sliding on the floor that ends rolling at 2/3 of its speed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,11 +15,12 @@ namespace {
 
 constexpr double kDx = 1.0 / 16.0, kRe = 40.0;
 
-Contact spec_of(ContactModel model, double restitution = 0.9, bool lubrication = false) {
+Contact spec_of(ContactModel model, double restitution = 0.9, bool lubrication = false, double friction = 0.0) {
   Contact c;
   c.model = model;
   c.restitution = restitution;
   c.lubrication = lubrication;
+  c.friction = friction;
   return c;
 }
 
@@ -55,6 +58,33 @@ TEST(ContactLaw, SpringDashpotAndLubricationFollowTheirFormulas) {
   EXPECT_EQ(law.between_bodies(2.0 * rho, v, {m, R}), 0.0);
   // A wall is a plane at the gap itself for this model.
   EXPECT_DOUBLE_EQ(law.from_wall(0.3 * rho, v, {m, R}), law.between_bodies(0.3 * rho, v, {m, R}));
+}
+
+TEST(ContactLaw, FrictionIsCoulombsCappedByAViscousSlip) {
+  const Contact c = spec_of(ContactModel::spring_dashpot, 0.5, false, 0.3);
+  const ContactLaw law(c, kDx, kRe);
+  const double rho = c.range * kDx, k = 1.0 / (c.stiffness * rho), m = 0.7, R = 0.25, v = 0.1;
+  const double gamma = std::sqrt(k * m), gap = 0.4 * rho;
+  const double normal = law.between_bodies(gap, v, {m, R});  // no lubrication: the spring-dashpot alone
+  const Vec2 along{0.6, -0.8};                                 // a unit tangent
+  // Fast slip: Coulomb's mu F_n, against the slip.
+  const Vec2 fast = law.friction(gap, v, (10.0 * 0.3 * normal / gamma) * along, {m, R});
+  EXPECT_NEAR(fast.x, -0.3 * normal * along.x, 1e-12 * normal);
+  EXPECT_NEAR(fast.y, -0.3 * normal * along.y, 1e-12 * normal);
+  // Slow slip, below mu F_n / gamma: viscous, -gamma slip.
+  const double slow = 0.1 * 0.3 * normal / gamma;
+  const Vec2 f = law.friction(gap, v, slow * along, {m, R});
+  EXPECT_NEAR(f.x, -gamma * slow * along.x, 1e-12 * normal);
+  EXPECT_NEAR(f.y, -gamma * slow * along.y, 1e-12 * normal);
+  // None beyond the range, where lubrication alone acts, nor with the spring pulling apart (F_n < 0 held at 0).
+  EXPECT_EQ(norm(law.friction(1.01 * rho, v, along, {m, R})), 0.0);
+  EXPECT_EQ(norm(law.friction(0.99 * rho, -10.0, along, {m, R})), 0.0);
+  EXPECT_EQ(norm(law.friction(gap, v, {}, {m, R})), 0.0);
+  // Frictionless by default, and the repulsive model takes none.
+  EXPECT_EQ(norm(ContactLaw(spec_of(ContactModel::spring_dashpot), kDx, kRe).friction(gap, v, along, {m, R})), 0.0);
+  Contact repulsive = c;
+  repulsive.model = ContactModel::repulsive;
+  EXPECT_EQ(norm(ContactLaw(repulsive, kDx, kRe).friction(gap, v, along, {m, R})), 0.0);
 }
 
 // Two bodies at rest, one sub-step: the impulse over dt is dt times the law at the exact gap, along the
@@ -220,6 +250,88 @@ TEST(ContactDynamics, SpringDashpotKeepsESquaredOfTheNormalEnergy) {
   const Collision wet = collide(spec_of(ContactModel::spring_dashpot, 0.9, true));
   EXPECT_LT(wet.energy_after, dry.energy_after) << "lubrication must take energy too";
   EXPECT_LT(wet.momentum_change, 1e-12);
+}
+
+// Two spinning disks in a glancing collision, with friction: the linear momentum and the angular momentum
+// about the origin (orbital plus spin) are kept to round-off, as the pair's forces are equal, opposite and
+// act at one point; friction takes energy beyond the dashpot's.
+TEST(ContactDynamics, FrictionKeepsBothMomentaOfAGlancingCollisionAndTakesEnergy) {
+  auto run = [](double friction, double& momentum_change, double& angular_change) {
+    const Shape disk = Shape::disk(1.0);
+    std::vector<ContactBody> bodies{free_body(disk, {2.0, 4.0}, 0.0), free_body(disk, {4.0, 4.6}, 0.0)};
+    bodies[1].mass *= 2.0;
+    bodies[1].inertia *= 2.0;
+    bodies[0].velocity = {0.4, 0.05};
+    bodies[0].omega = 1.5;
+    bodies[1].velocity = {-0.1, -0.05};
+    bodies[1].omega = -0.5;
+    auto energy = [&] {
+      double e = 0.0;
+      for (const auto& b : bodies) e += 0.5 * b.mass * norm2(b.velocity) + 0.5 * b.inertia * b.omega * b.omega;
+      return e;
+    };
+    auto momentum = [&] { return bodies[0].mass * bodies[0].velocity + bodies[1].mass * bodies[1].velocity; };
+    auto angular = [&] {
+      double L = 0.0;
+      for (const auto& b : bodies) L += b.mass * cross(b.placed.centre, b.velocity) + b.inertia * b.omega;
+      return L;
+    };
+    ContactDynamics dynamics(spec_of(ContactModel::spring_dashpot, 0.9, false, friction), kDx, kRe,
+                             Domain(16.0, 8.0));
+    std::vector<ContactImpulse> impulses;
+    const double e0 = energy(), L0 = angular();
+    const Vec2 p0 = momentum();
+    double spin_change = 0.0;
+    const double w0 = bodies[0].omega;
+    for (int step = 0; step < 400; ++step) dynamics.integrate(bodies, 0.01, impulses);
+    spin_change = std::abs(bodies[0].omega - w0);
+    momentum_change = norm(momentum() - p0) / norm(p0);
+    angular_change = std::abs(angular() - L0) / std::abs(L0);
+    EXPECT_GT(norm(bodies[0].placed.centre - bodies[1].placed.centre), 1.0) << "they must have parted";
+    return std::pair{energy() / e0, spin_change};
+  };
+  double dp = 0.0, dL = 0.0;
+  const auto [dry_energy, dry_spin] = run(0.0, dp, dL);
+  EXPECT_LT(dp, 1e-12);
+  EXPECT_LT(dL, 1e-12);
+  EXPECT_LT(dry_spin, 1e-12) << "frictionless disks exchange no torque";
+  const auto [rough_energy, rough_spin] = run(0.5, dp, dL);
+  EXPECT_LT(dp, 1e-12);
+  EXPECT_LT(dL, 1e-12);
+  EXPECT_GT(rough_spin, 0.05) << "friction must torque the disks";
+  EXPECT_LT(rough_energy, dry_energy - 1e-3) << "friction must take energy";
+}
+
+// A disk pressed on the floor by gravity (its weight held by the spring), sliding at v0 without spin: friction
+// brakes the slide and spins it up until its contact point is at rest. The force acts at the gap's midpoint,
+// r = R + gap/2 below the centre, and keeps the angular momentum about that point, m v r + I omega: so it
+// rolls at v = v0 / (1 + I / (m r^2)), 2/3 v0 as the gap goes to 0 (I = m R^2 / 2).
+TEST(ContactDynamics, FrictionTurnsASlidingDiskIntoARollingOneAtTwoThirdsOfItsSpeed) {
+  const Shape disk = Shape::disk(1.0);
+  const Contact c = spec_of(ContactModel::spring_dashpot, 0.5, false, 0.3);
+  const double rho = c.range * kDx, k = 1.0 / (c.stiffness * rho), g = 1.0;
+  std::vector<ContactBody> bodies{free_body(disk, {2.0, 0.5 + rho}, 0.0)};
+  ContactBody& b = bodies[0];
+  b.placed.centre.y -= b.mass * g / k;  // the gap at which the spring holds the weight
+  b.acceleration = {0.0, -g};
+  const double v0 = 0.5, R = 0.5;
+  b.velocity = {v0, 0.0};
+  ContactDynamics dynamics(c, kDx, kRe, Domain(16.0, 8.0));
+  std::vector<ContactImpulse> impulses;
+  for (int step = 0; step < 300; ++step) dynamics.integrate(bodies, 0.01, impulses);
+  const double r = R + 0.5 * (rho - b.mass * g / k);  // to the contact point
+  EXPECT_NEAR(b.velocity.x, v0 / (1.0 + b.inertia / (b.mass * r * r)), 1e-4 * v0);
+  EXPECT_NEAR(b.velocity.x + b.omega * r, 0.0, 1e-4 * v0) << "the contact point must be at rest: rolling";
+  EXPECT_NEAR(b.velocity.y, 0.0, 1e-3) << "it stays on the floor";
+  // Without friction it slides on, unspun.
+  std::vector<ContactBody> smooth{bodies[0]};
+  smooth[0].placed.centre = {2.0, 0.5 + rho - b.mass * g / k};
+  smooth[0].velocity = {v0, 0.0};
+  smooth[0].omega = 0.0;
+  ContactDynamics frictionless(spec_of(ContactModel::spring_dashpot, 0.5), kDx, kRe, Domain(16.0, 8.0));
+  for (int step = 0; step < 300; ++step) frictionless.integrate(smooth, 0.01, impulses);
+  EXPECT_NEAR(smooth[0].velocity.x, v0, 1e-9);
+  EXPECT_EQ(smooth[0].omega, 0.0);
 }
 
 }  // namespace

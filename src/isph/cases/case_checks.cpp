@@ -205,10 +205,11 @@ void check_bodies(const Model& c, const Origins& origins) {
   }
 }
 
-// restitution and lubrication shape the spring-dashpot only; written for another model they are an error.
+// restitution, lubrication and friction shape the spring-dashpot only; written for another model they are
+// an error.
 void check_contact(const Model& c, const Origins& origins) {
   if (c.contact.model == ContactModel::spring_dashpot) return;
-  for (std::string_view name : {"restitution", "lubrication"}) {
+  for (std::string_view name : {"restitution", "lubrication", "friction"}) {
     const std::string key = fmt::format("contact.{}", name);
     if (origins.count(key))
       fail(origins, key,

@@ -230,6 +230,8 @@ std::vector<KeySpec> make_keys() {
           "spring_dashpot: dry coefficient of restitution e (1: no damping)"),
       key("lubrication", &C::lubrication, "", std::nullopt,
           "spring_dashpot: add the lubrication force the particles do not resolve below 2 range"),
+      key("friction", &C::friction, "", non_negative,
+          "spring_dashpot: Coulomb coefficient of the tangential contact force (0: frictionless)"),
       key("max_overlap", &C::max_overlap, "dx", positive,
           "outlines interpenetrating deeper than this stop the run (status 3), whatever the model"),
       key("resolution", &N::resolution, "1/L", at_least(4),

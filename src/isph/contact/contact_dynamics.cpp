@@ -78,11 +78,12 @@ ContactForce ContactDynamics::pair_force(const std::vector<ContactBody>& bodies,
   image.centre = A.placed.centre - domain_.separation(A.placed.centre, B.placed.centre);
   const Gap g = gap_between(A.placed, image, spacing_);
   if (g.distance >= law_.reach()) return {};
-  const double approach = -dot(velocity_at(A, g.point, domain_) - velocity_at(B, g.point, domain_), g.normal);
-  const double f =
-      law_.between_bodies(g.distance, approach, {reduced(A.mass, B.mass), reduced(A.radius, B.radius)});
-  if (f == 0.0) return {};
-  const Vec2 F = f * g.normal;  // on a; -F on b
+  const Vec2 relative = velocity_at(A, g.point, domain_) - velocity_at(B, g.point, domain_);
+  const double approach = -dot(relative, g.normal);
+  const ContactPartners partners{reduced(A.mass, B.mass), reduced(A.radius, B.radius)};
+  const Vec2 F = law_.between_bodies(g.distance, approach, partners) * g.normal +
+                 law_.friction(g.distance, approach, relative + approach * g.normal, partners);  // on a; -F on b
+  if (F.x == 0.0 && F.y == 0.0) return {};
   return {F, cross(domain_.separation(g.point, A.placed.centre), F),
           -cross(domain_.separation(g.point, B.placed.centre), F), true};
 }
@@ -92,10 +93,12 @@ ContactForce ContactDynamics::wall_force(const std::vector<ContactBody>& bodies,
   if (!A.movable()) return {};
   const Gap g = gap_to_wall(A.placed, w.side, domain_);
   if (g.distance >= law_.reach()) return {};
-  const double approach = -dot(velocity_at(A, g.point, domain_), g.normal);
-  const double f = law_.from_wall(g.distance, approach, {A.mass, A.radius});
-  if (f == 0.0) return {};
-  const Vec2 F = f * g.normal;
+  const Vec2 relative = velocity_at(A, g.point, domain_) - domain_.side(w.side).velocity;  // a wall moves along itself
+  const double approach = -dot(relative, g.normal);
+  const ContactPartners partners{A.mass, A.radius};
+  const Vec2 F = law_.from_wall(g.distance, approach, partners) * g.normal +
+                 law_.friction(g.distance, approach, relative + approach * g.normal, partners);
+  if (F.x == 0.0 && F.y == 0.0) return {};
   return {F, cross(domain_.separation(g.point, A.placed.centre), F), 0.0, true};
 }
 

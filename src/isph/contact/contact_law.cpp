@@ -18,6 +18,7 @@ ContactLaw::ContactLaw(const Contact& spec, double dx, double reynolds)
       range_(spec.range * dx),
       stiffness_(spec.stiffness),
       lubrication_(spec.lubrication && spec.model == ContactModel::spring_dashpot),
+      friction_(spec.model == ContactModel::spring_dashpot ? spec.friction : 0.0),
       viscosity_(1.0 / reynolds) {
   // zeta from e = exp(-zeta pi / sqrt(1 - zeta^2)), the restitution of a linear spring-dashpot.
   const double log_e = std::log(spec.restitution);
@@ -47,6 +48,17 @@ double ContactLaw::lubrication(double gap, double approach, double radius) const
   const double delta = std::max(gap, kLubricationFloor * range_);
   const double c = 3.0 * std::numbers::sqrt2 * std::numbers::pi * viscosity_ * std::pow(radius, 1.5);
   return c * approach * (std::pow(delta, -1.5) - std::pow(cutoff, -1.5));
+}
+
+// F_t = -min(mu_c F_n, gamma_t |slip|) slip/|slip| with F_n the spring-dashpot's force (C2), at least 0, and
+// gamma_t = sqrt(k m): history-free Coulomb friction, regularised below the slip at which the cap is reached
+// (Haff & Werner 1986; Schafer, Dippel & Wolf 1996, model "viscous friction"), Eq. (C4).
+Vec2 ContactLaw::friction(double gap, double approach, Vec2 slip, ContactPartners p) const {
+  const double speed = norm(slip);
+  if (friction_ == 0.0 || gap >= range_ || speed == 0.0) return {};
+  const double normal = std::max(spring_dashpot(gap, approach, p.reduced_mass), 0.0);
+  const double gamma = std::sqrt(p.reduced_mass / (stiffness_ * range_));
+  return (-std::min(friction_ * normal, gamma * speed) / speed) * slip;
 }
 
 double ContactLaw::between_bodies(double gap, double approach, ContactPartners p) const {

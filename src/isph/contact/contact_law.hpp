@@ -1,7 +1,8 @@
 #pragma once
 // The normal force of the contact models (docs/decisions.md "Contact"), as a function of the gap between
-// two outlines and the speed at which it closes. Units: the case's, rho_f = 1, forces per unit depth in
-// rho_f U^2 L.
+// two outlines and the speed at which it closes, and the spring-dashpot's friction. Units: the case's,
+// rho_f = 1, forces per unit depth in rho_f U^2 L.
+#include "isph/core/vec2.hpp"
 #include "isph/model/contact.hpp"
 
 namespace isph {
@@ -25,6 +26,10 @@ class ContactLaw {
   // The force of a wall `gap` away: the repulsive model sees the body's mirror image 2 gap away (Glowinski
   // et al. 2001); the spring-dashpot a plane at `gap`.
   double from_wall(double gap, double approach, ContactPartners p) const;
+  // The tangential force on the first side of a contact whose contact points slide at `slip` (the first's
+  // velocity less the second's, along the outlines): Coulomb friction capped by a viscous one, Eq. (C4). Zero
+  // beyond the range and without contact.friction.
+  Vec2 friction(double gap, double approach, Vec2 slip, ContactPartners p) const;
   // The longest sub-step that resolves the law for these partners: a fiftieth of the contact's period, and
   // within the explicit limit of its damping.
   double substep(ContactPartners p) const;
@@ -39,6 +44,7 @@ class ContactLaw {
   double stiffness_;      // epsilon
   double damping_ratio_;  // zeta of the restitution coefficient
   bool lubrication_;
+  double friction_;  // mu_c
   double viscosity_;  // mu_f = 1 / Re
   double reach_;
 };

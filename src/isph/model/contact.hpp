@@ -24,6 +24,7 @@ struct Contact {
   double stiffness = 1e-3;   // 1/stiffness is the force at zero gap, in rho_f U^2 L per unit depth
   double restitution = 0.9;  // spring_dashpot: the dry coefficient of restitution e
   bool lubrication = true;   // spring_dashpot: add the unresolved part of the lubrication force
+  double friction = 0.0;     // spring_dashpot: Coulomb's coefficient of the tangential force; 0: none
   double max_overlap = 0.5;  // in dx: outlines interpenetrating deeper than this stop the run
 };
 
