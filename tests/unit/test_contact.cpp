@@ -15,7 +15,8 @@ namespace {
 
 constexpr double kDx = 1.0 / 16.0, kRe = 40.0;
 
-Contact spec_of(ContactModel model, double restitution = 0.9, bool lubrication = false, double friction = 0.0) {
+Contact spec_of(ContactModel model, double restitution = 0.9, bool lubrication = false,
+                double friction = 0.0) {
   Contact c;
   c.model = model;
   c.restitution = restitution;
@@ -76,12 +77,13 @@ TEST(ContactLaw, FrictionIsCoulombsCappedByAViscousSlip) {
   const Vec2 f = law.friction(gap, v, slow * along, {m, R});
   EXPECT_NEAR(f.x, -gamma * slow * along.x, 1e-12 * normal);
   EXPECT_NEAR(f.y, -gamma * slow * along.y, 1e-12 * normal);
-  // None beyond the range, where lubrication alone acts, nor with the spring pulling apart (F_n < 0 held at 0).
+  // None beyond the range, where lubrication alone acts, nor with the spring pulling apart (F_n < 0: 0).
   EXPECT_EQ(norm(law.friction(1.01 * rho, v, along, {m, R})), 0.0);
   EXPECT_EQ(norm(law.friction(0.99 * rho, -10.0, along, {m, R})), 0.0);
   EXPECT_EQ(norm(law.friction(gap, v, {}, {m, R})), 0.0);
   // Frictionless by default, and the repulsive model takes none.
-  EXPECT_EQ(norm(ContactLaw(spec_of(ContactModel::spring_dashpot), kDx, kRe).friction(gap, v, along, {m, R})), 0.0);
+  const ContactLaw frictionless(spec_of(ContactModel::spring_dashpot), kDx, kRe);
+  EXPECT_EQ(norm(frictionless.friction(gap, v, along, {m, R})), 0.0);
   Contact repulsive = c;
   repulsive.model = ContactModel::repulsive;
   EXPECT_EQ(norm(ContactLaw(repulsive, kDx, kRe).friction(gap, v, along, {m, R})), 0.0);
@@ -267,7 +269,8 @@ TEST(ContactDynamics, FrictionKeepsBothMomentaOfAGlancingCollisionAndTakesEnergy
     bodies[1].omega = -0.5;
     auto energy = [&] {
       double e = 0.0;
-      for (const auto& b : bodies) e += 0.5 * b.mass * norm2(b.velocity) + 0.5 * b.inertia * b.omega * b.omega;
+      for (const auto& b : bodies)
+        e += 0.5 * b.mass * norm2(b.velocity) + 0.5 * b.inertia * b.omega * b.omega;
       return e;
     };
     auto momentum = [&] { return bodies[0].mass * bodies[0].velocity + bodies[1].mass * bodies[1].velocity; };
@@ -302,10 +305,10 @@ TEST(ContactDynamics, FrictionKeepsBothMomentaOfAGlancingCollisionAndTakesEnergy
   EXPECT_LT(rough_energy, dry_energy - 1e-3) << "friction must take energy";
 }
 
-// A disk pressed on the floor by gravity (its weight held by the spring), sliding at v0 without spin: friction
-// brakes the slide and spins it up until its contact point is at rest. The force acts at the gap's midpoint,
-// r = R + gap/2 below the centre, and keeps the angular momentum about that point, m v r + I omega: so it
-// rolls at v = v0 / (1 + I / (m r^2)), 2/3 v0 as the gap goes to 0 (I = m R^2 / 2).
+// A disk pressed on the floor by gravity (its weight held by the spring), sliding at v0 without spin:
+// friction brakes the slide and spins it up until its contact point is at rest. The force acts at the
+// gap's midpoint, r = R + gap/2 below the centre, and keeps the angular momentum about that point,
+// m v r + I omega: so it rolls at v = v0 / (1 + I / (m r^2)), 2/3 v0 as the gap goes to 0 (I = m R^2 / 2).
 TEST(ContactDynamics, FrictionTurnsASlidingDiskIntoARollingOneAtTwoThirdsOfItsSpeed) {
   const Shape disk = Shape::disk(1.0);
   const Contact c = spec_of(ContactModel::spring_dashpot, 0.5, false, 0.3);

@@ -81,8 +81,9 @@ ContactForce ContactDynamics::pair_force(const std::vector<ContactBody>& bodies,
   const Vec2 relative = velocity_at(A, g.point, domain_) - velocity_at(B, g.point, domain_);
   const double approach = -dot(relative, g.normal);
   const ContactPartners partners{reduced(A.mass, B.mass), reduced(A.radius, B.radius)};
-  const Vec2 F = law_.between_bodies(g.distance, approach, partners) * g.normal +
-                 law_.friction(g.distance, approach, relative + approach * g.normal, partners);  // on a; -F on b
+  const Vec2 F =
+      law_.between_bodies(g.distance, approach, partners) * g.normal +
+      law_.friction(g.distance, approach, relative + approach * g.normal, partners);  // on a; -F on b
   if (F.x == 0.0 && F.y == 0.0) return {};
   return {F, cross(domain_.separation(g.point, A.placed.centre), F),
           -cross(domain_.separation(g.point, B.placed.centre), F), true};
@@ -93,7 +94,8 @@ ContactForce ContactDynamics::wall_force(const std::vector<ContactBody>& bodies,
   if (!A.movable()) return {};
   const Gap g = gap_to_wall(A.placed, w.side, domain_);
   if (g.distance >= law_.reach()) return {};
-  const Vec2 relative = velocity_at(A, g.point, domain_) - domain_.side(w.side).velocity;  // a wall moves along itself
+  // A moving wall moves along itself: its velocity is tangential.
+  const Vec2 relative = velocity_at(A, g.point, domain_) - domain_.side(w.side).velocity;
   const double approach = -dot(relative, g.normal);
   const ContactPartners partners{A.mass, A.radius};
   const Vec2 F = law_.from_wall(g.distance, approach, partners) * g.normal +

@@ -21,8 +21,8 @@ struct ViscousWorkspace {
   std::vector<Mat2> stress;  // tau_i = mu_i (G_i + G_i^T); an image's is built from grad_u, stress_at
 };
 
-// Nested form: corrected divergence of tau, each row of tau a vector field; the workspace holds grad u and tau
-// of every real particle (first pass), this is the second pass.
+// Nested form: corrected divergence of tau, each row of tau a vector field; the workspace holds grad u and
+// tau of every real particle (first pass), this is the second pass.
 inline Vec2 nested_viscous_divergence(const Neighbourhood& nb, const Correction& c, const ViscousWorkspace& w,
                                       const std::vector<double>& mu, std::size_t i) {
   const Mat2 tau_i = w.stress[i];

@@ -230,7 +230,7 @@ ViscousSolveReport Simulation::predict(double dt) {
     for_each_particle(n, [&](std::size_t i) {
       predictor_rhs_[i] = u[i] + dt * body_force(i);
       viscous_scale_[i] = dt / (rho[i] * re);
-      u_star_[i] = predictor_rhs_[i] + viscous_scale_[i] * div_tau[i];  // starting guess: the last step's div tau
+      u_star_[i] = predictor_rhs_[i] + viscous_scale_[i] * div_tau[i];  // the guess: the last step's div tau
     });
     // A held body is a Dirichlet boundary of the solve: its rows read u* = its rigid velocity at t + dt.
     for (std::size_t b = 0; b < state_.bodies.size(); ++b) {
