@@ -1,7 +1,8 @@
 // Contact in whole runs of isph::Simulation at a coarse resolution (issue "Many bodies in contact"): a disk
 // dropped onto the floor comes to rest on it, and two disks dropped in a narrow column come to rest one on
 // the other with a positive gap, for both contact models; the fluid films are then one or two particle
-// spacings thick and the step goes on working.
+// spacings thick and the step goes on working. A bed of three disks comes to rest at a fluid step longer
+// than the contact's period.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,14 +17,17 @@ namespace {
 
 constexpr double kDx = 1.0 / 8.0;
 
-// A closed box `width` x 4 at d/dx = 8, gravity along -y, Re = 20, the bodies' TOML appended.
-Model box_with(const std::string& bodies, const std::string& contact_model, double width = 3.0) {
+// A closed box `width` x 4 at d/dx = 8, gravity along -y, Re = 20, the bodies' TOML appended, and `extra`
+// settings (key=value).
+Model box_with(const std::string& bodies, const std::string& contact_model, double width = 3.0,
+               std::vector<std::string> extra = {}) {
+  extra.insert(extra.end(), {"numerics.ppe_solver=bicgstab-ilut", "numerics.ppe_ranks=1"});
   return read_case_string(
       "[domain]\nwidth = " + std::to_string(width) +
           "\nheight = 4.0\n[fluid]\nreynolds = 20.0\n[numerics]\nresolution = 8\n"
           "end_time = 100\n[output]\nsnapshot_interval = 0\nplots = false\n[contact]\nmodel = \"" +
           contact_model + "\"\n" + bodies,
-      {"numerics.ppe_solver=bicgstab-ilut", "numerics.ppe_ranks=1"}, "contact_box");
+      extra, "contact_box");
 }
 
 struct Settled {
@@ -87,6 +91,27 @@ TEST_P(DropOntoTheFloor, TwoDisksPushedTogetherKeepAPositiveGap) {
   // The upper disk lands on top of the lower one and slides off it, slowly, into the wedge between the lower
   // disk and a wall: it stays above it.
   EXPECT_GT(sim.bodies()[1].state.centre.y, sim.bodies()[0].state.centre.y + 1.0);
+}
+
+// A bed of three disks, two on the floor and one on them, at the fluid step of the CFL number alone (no
+// viscous limit: at rest it reaches dt_max = 0.1, longer than the spring's period of 0.09-0.12). The bed
+// must come to rest. Moving the bodies by the trapezoidal rule of the contact's impulse alone, not where the
+// sub-steps put them (Eq. C5), kept it churning at up to 0.23 sqrt(gd) (docs/decisions.md, "Contact").
+TEST(ABed, ComesToRestAtTheLongestFluidStep) {
+  const std::string disk = "density_ratio = 2.0\nviscosity_ratio = 100\n";
+  Simulation sim(box_with("[[bodies]]\ncenter = [0.9, 0.9]\n" + disk + "[[bodies]]\ncenter = [2.3, 0.9]\n" +
+                              disk + "[[bodies]]\ncenter = [1.6, 2.4]\n" + disk,
+                          "spring_dashpot", 3.2, {"numerics.viscous_limit=false"}));
+  double fastest = 0.0, longest_step = 0.0;
+  while (sim.time() < 30.0) {
+    const StepRecord r = sim.advance();
+    if (sim.time() < 15.0) continue;
+    longest_step = std::max(longest_step, r.dt);
+    for (const auto& body : sim.bodies())
+      fastest = std::max(fastest, norm(body.state.velocity) + 0.5 * std::abs(body.state.omega));
+  }
+  EXPECT_GT(longest_step, 0.09) << "the step must reach the contact's period";
+  EXPECT_LT(fastest, 0.02) << "the bed must be at rest from t = 15 to 30";
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, DropOntoTheFloor,

@@ -2,7 +2,8 @@
 // applies for every pair of shapes against the law at the exact gap, and the dynamics of bodies colliding
 // with no fluid: momentum kept, energy kept by the repulsion and lost to e^2 by the spring-dashpot; the
 // spring-dashpot's friction (Eq. C4): its formula, an oblique collision that keeps both momenta, and a disk
-// sliding on the floor that ends rolling at 2/3 of its speed.
+// sliding on the floor that ends rolling at 2/3 of its speed; and the displacement by which the fluid step's
+// update of a body in contact must end where the sub-steps put it (Eq. C5).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -194,6 +195,36 @@ TEST(ContactDynamics, DiskAgainstTheFloorIsTheMirrorLawAndOutOfRangeBodiesFeelNo
   }
   EXPECT_EQ(impulses[2].linear.y, 0.0);
   EXPECT_NE(impulses[1].angular, 0.0) << "a tilted ellipse touches off its centre line: a torque";
+}
+
+// What the fluid step does with a body in contact: its centre and angle advance by the trapezoidal rule of
+// the velocity before the step and after it (the impulse added), plus the displacement and turn the impulse
+// reports (Eq. C5). With no other force that must land the body where the sub-steps put it, even over a
+// step that spans several periods of the spring. A tilted ellipse pressed into the floor, sliding and
+// spinning with friction, so that the force and the torque change along the step.
+TEST(ContactDynamics, TrapezoidalRulePlusTheImpulsesDisplacementEndsWhereTheSubStepsDo) {
+  const Contact c = spec_of(ContactModel::spring_dashpot, 0.5, true, 0.3);
+  const Shape ellipse = Shape::ellipse({0.6, 0.2});
+  ContactDynamics dynamics(c, kDx, kRe, Domain(8.0, 8.0));
+  const double reach = std::sqrt(0.36 * 0.25 + 0.04 * 0.75);  // below the centre, turned by 30 degrees
+  std::vector<ContactBody> bodies{free_body(ellipse, {4.0, reach + 0.5 * c.range * kDx}, std::numbers::pi / 6)};
+  bodies[0].velocity = {0.3, -0.2};
+  bodies[0].omega = 0.5;
+  const ContactBody before = bodies[0];
+  std::vector<ContactImpulse> impulses;
+  const double dt = 0.2;
+  const ContactReport report = dynamics.integrate(bodies, dt, impulses);
+  ASSERT_GT(report.substeps, 100) << "the step must span the spring's period many times";
+  const ContactImpulse& J = impulses[0];
+  const Vec2 velocity = before.velocity + (1.0 / before.mass) * J.linear;
+  const double omega = before.omega + J.angular / before.inertia;
+  const Vec2 centre = before.placed.centre + (0.5 * dt) * (before.velocity + velocity) + J.displacement;
+  const double angle = before.placed.angle + 0.5 * dt * (before.omega + omega) + J.turn;
+  EXPECT_GT(norm(J.displacement), 1e-3) << "the impulse alone must not say where the body ends";
+  EXPECT_NEAR(centre.x, bodies[0].placed.centre.x, 1e-12);
+  EXPECT_NEAR(centre.y, bodies[0].placed.centre.y, 1e-12);
+  EXPECT_NEAR(angle, bodies[0].placed.angle, 1e-12);
+  EXPECT_NEAR(norm(velocity - bodies[0].velocity), 0.0, 1e-12);
 }
 
 // Two disks thrown at each other with no fluid, stepped like a fluid run (dt = 0.01, the contact

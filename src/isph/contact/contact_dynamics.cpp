@@ -163,9 +163,18 @@ ContactReport ContactDynamics::integrate(std::vector<ContactBody>& bodies, doubl
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       advance(bodies[b], h, forces_[b], torques_[b]);
       if (!bodies[b].movable()) continue;
-      impulses[b].linear += h * forces_[b];
-      impulses[b].angular += h * torques_[b];
+      ContactImpulse& c = impulses[b];
+      c.linear += h * forces_[b];
+      c.angular += h * torques_[b];
+      c.displacement += (h / bodies[b].mass) * c.linear;  // symplectic Euler: the sub-step's new velocity
+      c.turn += h * c.angular / bodies[b].inertia;
     }
+  }
+  for (std::size_t b = 0; b < bodies.size(); ++b) {  // less the trapezoidal rule's share, Eq. (C5)
+    if (!bodies[b].movable()) continue;
+    ContactImpulse& c = impulses[b];
+    c.displacement -= (0.5 * dt / bodies[b].mass) * c.linear;
+    c.turn -= 0.5 * dt * c.angular / bodies[b].inertia;
   }
   report.active = static_cast<int>(std::count(acted_.begin(), acted_.end(), 1));
   return report;

@@ -30,10 +30,15 @@ struct ContactBody {
   bool movable() const { return std::isfinite(mass); }
 };
 
-// What contact gave a body over the step: the integral of its force and of its torque about the centre.
+// What contact gave a body over the step: the integral of its force and of its torque about the centre, and
+// how far the sub-stepped motion moved and turned the body beyond what the trapezoidal rule of the fluid step
+// makes of that impulse (dt/2 of the velocity it adds, Eq. (C5)): the fluid step adds these to its own
+// update of the body, so that the body ends where the resolved contact puts it.
 struct ContactImpulse {
   Vec2 linear;
   double angular = 0.0;
+  Vec2 displacement;
+  double turn = 0.0;
 };
 
 // The closest pair of outlines, for the overlap check: b = wall_partner(side) for a wall.
