@@ -48,6 +48,13 @@ void advance(ContactBody& body, double h, Vec2 force, double torque) {
   body.placed.angle += h * body.omega;
 }
 
+// A contact's force: the normal law's along the normal, and the friction of the contact points' slip (their
+// relative velocity less its normal part, -approach n) across it.
+Vec2 along_and_across(const ContactLaw& law, double normal_force, const Gap& g, double approach, Vec2 relative,
+                      ContactPartners partners) {
+  return normal_force * g.normal + law.friction(g.distance, approach, relative + approach * g.normal, partners);
+}
+
 }  // namespace
 
 ContactDynamics::ContactDynamics(const Contact& spec, double dx, double reynolds, const Domain& domain)
@@ -81,9 +88,8 @@ ContactForce ContactDynamics::pair_force(const std::vector<ContactBody>& bodies,
   const Vec2 relative = velocity_at(A, g.point, domain_) - velocity_at(B, g.point, domain_);
   const double approach = -dot(relative, g.normal);
   const ContactPartners partners{reduced(A.mass, B.mass), reduced(A.radius, B.radius)};
-  const Vec2 F =
-      law_.between_bodies(g.distance, approach, partners) * g.normal +
-      law_.friction(g.distance, approach, relative + approach * g.normal, partners);  // on a; -F on b
+  const Vec2 F = along_and_across(law_, law_.between_bodies(g.distance, approach, partners), g, approach,
+                                  relative, partners);  // on a; -F on b
   if (F.x == 0.0 && F.y == 0.0) return {};
   return {F, cross(domain_.separation(g.point, A.placed.centre), F),
           -cross(domain_.separation(g.point, B.placed.centre), F), true};
@@ -98,8 +104,8 @@ ContactForce ContactDynamics::wall_force(const std::vector<ContactBody>& bodies,
   const Vec2 relative = velocity_at(A, g.point, domain_) - domain_.side(w.side).velocity;
   const double approach = -dot(relative, g.normal);
   const ContactPartners partners{A.mass, A.radius};
-  const Vec2 F = law_.from_wall(g.distance, approach, partners) * g.normal +
-                 law_.friction(g.distance, approach, relative + approach * g.normal, partners);
+  const Vec2 F =
+      along_and_across(law_, law_.from_wall(g.distance, approach, partners), g, approach, relative, partners);
   if (F.x == 0.0 && F.y == 0.0) return {};
   return {F, cross(domain_.separation(g.point, A.placed.centre), F), 0.0, true};
 }

@@ -87,6 +87,7 @@ Simulation::Simulation(Model model, std::optional<State> resumed)
     if (!resumed)
       set_reference_shape(body, particles, model_.bodies[b].center, model_.domain, model_.bodies[b].angle);
     held_.emplace_back(model_.bodies[b], b, model_.physical);
+    any_body_held_ = any_body_held_ || model_.bodies[b].held();
     shapes_.push_back(shape_of(model_.bodies[b], b));
   }
   loads_.resize(state_.bodies.size());
@@ -108,8 +109,6 @@ Simulation::Simulation(Model model, std::optional<State> resumed)
   u_star_.resize(n);
   u_new_.resize(n);
   shift_.resize(n);
-  viscous_workspace_.grad_u.resize(n);
-  viscous_workspace_.stress.resize(n);
   if (model_.numerics.viscous_step == ViscousStep::backward_euler) {
     predictor_rhs_.resize(n);
     wall_term_.resize(n);
@@ -258,7 +257,7 @@ ViscousSolveReport Simulation::predict(double dt) {
     report = implicit_viscosity_.solve(V, viscous_scale_, predictor_rhs_, u_star_);
     // div tau at u* for the body loads. The solved equation gives it, to the solve's tolerance, where s > 0:
     // div tau = (u* - u^n - dt f) / s (the wall term included); a held body's rows (s = 0) need the operator.
-    if (std::any_of(model_.bodies.begin(), model_.bodies.end(), [](const BodySpec& b) { return b.held(); }))
+    if (any_body_held_)
       viscous_.apply(nb, correction_, u_star_, mu, viscous_workspace_, div_tau);
     else
       for_each_particle(n, [&](std::size_t i) {

@@ -103,6 +103,7 @@ class Simulation {
   ViscousTerm viscous_;
   ImplicitViscosity implicit_viscosity_;
   std::vector<HeldMotion> held_;  // one per body; used by fixed and prescribed ones
+  bool any_body_held_ = false;    // a fixed or prescribed body: a Dirichlet row of the implicit solve
   std::vector<Shape> shapes_;     // one per body, in its own frame
   ContactDynamics contact_;
   std::vector<FluidLoad> loads_;
