@@ -359,8 +359,9 @@ void Simulation::project_bodies(std::vector<Vec2>& u, bool keep_state, double t)
   });
 }
 
-// Eq. (17) for fluid particles with shifting; the bodies advance by the same trapezoidal rule and their
-// particles are placed rigidly. Returns how many particles were put back inside the walls.
+// Eq. (17) for fluid particles with shifting; the bodies advance by the same trapezoidal rule, plus the
+// contact's displacement where it was sub-stepped (Eq. C5), and their particles are placed rigidly. Returns
+// how many particles were put back inside the walls.
 std::int64_t Simulation::move(double dt) {
   ScopedTimer timer(times_.operators);
   auto& p = state_.particles;
