@@ -381,10 +381,8 @@ void Simulation::move_bodies(double dt) {
   for_each_body(state_.bodies.size(), [&](std::size_t b) {
     auto& body = state_.bodies[b];
     advance_rigidly(body.state, bodies_before_[b], dt);
-    if (contact_report_.substeps > 0) {  // where the resolved contact puts it, Eq. (C5)
-      body.state.centre += impulses_[b].displacement;
-      body.state.theta += impulses_[b].turn;
-    }
+    body.state.centre += impulses_[b].displacement;  // where the resolved contact puts it, Eq. (C5); 0 without
+    body.state.theta += impulses_[b].turn;
     body.state.centre = model_.domain.wrap(body.state.centre);
     place_rigidly(body, state_.particles, model_.domain);
   });
