@@ -24,4 +24,8 @@ isph_test_dir(runs run)
 if(EXISTS /usr/bin/python3)
   add_test(NAME VerifyTooling.SelfTest COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/verify.py selftest)
   set_tests_properties(VerifyTooling.SelfTest PROPERTIES LABELS run)
+  # The DKT event measures (tools/plot_dkt.py: kissing, the kiss's restitution, overtaking) on a synthetic
+  # head-on collision of known restitution.
+  add_test(NAME DktTooling.SelfTest COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/plot_dkt.py selftest)
+  set_tests_properties(DktTooling.SelfTest PROPERTIES LABELS run)
 endif()

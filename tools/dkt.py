@@ -45,16 +45,16 @@ def main():
             print(f"dkt: d/dx = {r}: {run(r, d):.0f} s wall", flush=True)
     subprocess.run(["/usr/bin/python3", str(ROOT / "tools" / "plot_dkt.py"), *map(str, dirs), "--out",
                     str(args.figure), "--labels", *[f"isph d/dx = {r}" for r in args.resolutions]], check=True)
-    rows = ["| run | kissing time | kissing distance (d) | overtaking time | closest approach (d) | wall time |",
-            "|---|---|---|---|---|---|"]
+    rows = ["| run | kissing time | kissing distance (d) | kiss restitution | overtaking time | closest approach (d) "
+            "| wall time |", "|---|---|---|---|---|---|---|"]
     for r, d in zip(args.resolutions, dirs):
         e = run_events(d)
         summary = json.loads((d / "summary.json").read_text())
         rows.append(f"| isph d/dx = {r} | {fmt(e['kissing_time'])} | {fmt(e['kissing_distance'], 3)} | "
-                    f"{fmt(e['overtake_time'])} | {fmt(e['closest_distance'], 3)} | "
+                    f"{fmt(e['kiss_restitution'])} | {fmt(e['overtake_time'])} | {fmt(e['closest_distance'], 3)} | "
                     f"{summary['wall_seconds']:.0f} s |")
     for row in read_commented_csv(REFERENCE_DIR / "events.csv"):
-        rows.append(f"| {row['source']} | {row['kissing_time']} | | {row['overtake_time']} | | |")
+        rows.append(f"| {row['source']} | {row['kissing_time']} | | | {row['overtake_time']} | | |")
     table = "\n".join(rows)
     (args.out / "events.md").write_text(table + "\n")
     print(table)

@@ -4,6 +4,7 @@ the published ones (Uhlmann 2005; Koblitz et al. 2017), and the times of the two
 
 usage: plot_dkt.py RUN_DIR [RUN_DIR ...] --out FIGURE.png [--labels A B ...] [--json EVENTS.json]
                    [--references DIR | --no-references] [--diameter D]
+       plot_dkt.py selftest      (the event measures on a synthetic head-on collision; exit 1 on a failure)
 
 Reads RUN_DIR/bodies.csv of each run: two free bodies, body 0 the trailing disk (released at height 20),
 body 1 the leading one (at 18), lengths in d, times in sqrt(d/g), velocities in sqrt(g d). Draws x, y, u
@@ -20,6 +21,10 @@ Events, from the centres (x0, y0) and (x1, y1) sampled at the times of bodies.cs
   overtaking time   the first time the trailing disk's centre is lower than the leading one's, y0 < y1
                     (linear between samples); None if it never is.
   closest approach  the smallest r over the whole series and its time (a check of the contact model).
+  kiss restitution  how elastic the kiss was, from the vertical velocities (the kiss is head-on): the largest
+                    speed at which the disks part, v0 - v1, over the unit of time after the kissing time, over
+                    the largest at which they close, v1 - v0, over the unit of time before it (0 when they do
+                    not part again); None without velocities.
 dkt_events() computes them from arrays; run_events() from a run folder.
 """
 import argparse
@@ -47,28 +52,39 @@ REFERENCES = {  # file stem: (label, how its curves are drawn, colour of its eve
 KISS_FACTOR = 1.25
 
 
-def dkt_events(t, x0, y0, x1, y1, diameter=1.0):
-    """The kissing time and distance, the overtaking time and the closest approach (module docstring) of the
-    centres (x0, y0), trailing, and (x1, y1), leading, sampled at the times t. Distances in units of diameter."""
+def dkt_events(t, x0, y0, x1, y1, diameter=1.0, v0=None, v1=None):
+    """The kissing time and distance, the overtaking time, the closest approach and, given the vertical
+    velocities v0 and v1, the kiss's restitution (module docstring) of the centres (x0, y0), trailing, and
+    (x1, y1), leading, sampled at the times t. Distances in units of diameter."""
     t, x0, y0, x1, y1 = (np.asarray(a, dtype=float) for a in (t, x0, y0, x1, y1))
     r = np.hypot(x0 - x1, y0 - y1) / diameter
     events = {"kissing_time": None, "kissing_distance": None, "overtake_time": None,
-              "closest_distance": None, "closest_time": None}
+              "closest_distance": None, "closest_time": None, "kiss_restitution": None}
     if len(t) == 0:
         return events
     minima = np.nonzero((r[1:-1] <= r[:-2]) & (r[1:-1] <= r[2:]) & (r[1:-1] < KISS_FACTOR))[0] + 1
     if len(minima):
         events["kissing_time"], events["kissing_distance"] = float(t[minima[0]]), float(r[minima[0]])
+        if v0 is not None:
+            events["kiss_restitution"] = kiss_restitution(t, np.asarray(v0) - np.asarray(v1), events["kissing_time"])
     events["overtake_time"] = float(t[0]) if y0[0] < y1[0] else crossing_time(t, y0 - y1, 0.0)
     k = int(np.argmin(r))
     events["closest_distance"], events["closest_time"] = float(r[k]), float(t[k])
     return events
 
 
+def kiss_restitution(t, parting, t_kiss, window=1.0):
+    """Parting over closing speed about the kiss at t_kiss, from parting = v0 - v1 (module docstring)."""
+    before, after = (t >= t_kiss - window) & (t <= t_kiss), (t >= t_kiss) & (t <= t_kiss + window)
+    if not before.any() or not after.any() or parting[before].min() >= 0.0:
+        return None
+    return float(max(parting[after].max(), 0.0) / -parting[before].min())
+
+
 def run_events(run_dir, diameter=1.0):
     """dkt_events of the two bodies of an isph run folder."""
     b = two_bodies(read_bodies(run_dir), run_dir)
-    return dkt_events(b[0]["t"], b[0]["x"], b[0]["y"], b[1]["x"], b[1]["y"], diameter)
+    return dkt_events(b[0]["t"], b[0]["x"], b[0]["y"], b[1]["x"], b[1]["y"], diameter, b[0]["v"], b[1]["v"])
 
 
 def two_bodies(bodies, run_dir):
@@ -95,17 +111,17 @@ def read_reference_curves(path):
 
 
 def reference_events(curves, diameter=1.0):
-    """dkt_events of digitised curves: x and y of both bodies, each sampled at its own times, interpolated
-    linearly onto the union of those times where all four are defined."""
-    parts = [curves.get((q, b)) for q in ("x", "y") for b in (0, 1)]
+    """dkt_events of digitised curves: x, y and v of both bodies, each sampled at its own times, interpolated
+    linearly onto the union of those times where all six are defined."""
+    parts = [curves.get((q, b)) for q in ("x", "y", "v") for b in (0, 1)]
     if any(p is None for p in parts):
         return None
     ordered = [(t[np.argsort(t, kind="stable")], v[np.argsort(t, kind="stable")]) for t, v in parts]
     lo, hi = max(t[0] for t, _ in ordered), min(t[-1] for t, _ in ordered)
     grid = np.unique(np.concatenate([t for t, _ in ordered]))
     grid = grid[(grid >= lo) & (grid <= hi)]
-    x0, x1, y0, y1 = (np.interp(grid, t, v) for t, v in (ordered[0], ordered[1], ordered[2], ordered[3]))
-    return dkt_events(grid, x0, y0, x1, y1, diameter)
+    x0, x1, y0, y1, v0, v1 = (np.interp(grid, t, v) for t, v in ordered)
+    return dkt_events(grid, x0, y0, x1, y1, diameter, v0, v1)
 
 
 def load_references(ref_dir):
@@ -166,7 +182,7 @@ def describe(e):
     num = lambda v, f="{:.3f}": "none" if v is None else f.format(v)
     return (f"kissing t = {num(e['kissing_time'])} (r = {num(e['kissing_distance'])} d), "
             f"overtaking t = {num(e['overtake_time'])}, closest r = {num(e['closest_distance'])} d "
-            f"at t = {num(e['closest_time'])}")
+            f"at t = {num(e['closest_time'])}, kiss restitution {num(e['kiss_restitution'], '{:.2f}')}")
 
 
 def main():
@@ -188,7 +204,7 @@ def main():
     report = {"definition": f"kissing: first local minimum of the centre distance below {KISS_FACTOR} d; "
                             "overtaking: first time y0 < y1", "runs": [], "references": {}}
     for label, run_dir, b in zip(labels, args.run_dirs, runs):
-        e = dkt_events(b[0]["t"], b[0]["x"], b[0]["y"], b[1]["x"], b[1]["y"], args.diameter)
+        e = dkt_events(b[0]["t"], b[0]["x"], b[0]["y"], b[1]["x"], b[1]["y"], args.diameter, b[0]["v"], b[1]["v"])
         report["runs"].append({"label": label, "run_dir": str(run_dir), **e})
         print(f"{label}: {describe(e)}")
     for stem in sorted(set(curves) | set(published)):
@@ -209,5 +225,42 @@ def main():
         print(f"plot_dkt.py: {args.json}")
 
 
+def synthetic_collision(restitution, dt=0.01):
+    """Two disks falling in line (trailing at -1.2, leading at -0.9 from heights 20 and 18) that kiss at t = 3,
+    1.1 d apart, part with the given restitution (momentum kept, equal masses), and from t = 6 on drift
+    sideways while the trailing one falls at -1.5 and the leading one at -0.5. Returns t, x0, y0, x1, y1,
+    v0, v1 and the exact overtaking time."""
+    t = np.arange(0.0, 12.0 + dt / 2, dt)
+    closing = 0.3
+    after = (-2.1 + restitution * closing) / 2, (-2.1 - restitution * closing) / 2
+    v0 = np.where(t < 3.0, -1.2, np.where(t < 6.0, after[0], -1.5))
+    v1 = np.where(t < 3.0, -0.9, np.where(t < 6.0, after[1], -0.5))
+    drift = np.maximum(t - 6.0, 0.0) * 0.2
+    y0 = 20.0 + np.concatenate(([0.0], np.cumsum(v0[:-1] * dt)))  # exact for a velocity constant over each step
+    y1 = 18.0 + np.concatenate(([0.0], np.cumsum(v1[:-1] * dt)))
+    gap_at_6 = 1.1 + restitution * closing * 3.0
+    return t, 4.0 + drift, y0, 4.0 - drift, y1, v0, v1, 6.0 + gap_at_6 / 1.0
+
+
+def selftest():
+    failures = 0
+    for e in (0.0, 0.3, 0.8):
+        t, x0, y0, x1, y1, v0, v1, overtake = synthetic_collision(e)
+        got = dkt_events(t, x0, y0, x1, y1, 1.0, v0, v1)
+        checks = [(abs(got["kissing_time"] - 3.0) < 0.011, f"kissing t = {got['kissing_time']} (3)"),
+                  (abs(got["kissing_distance"] - 1.1) < 0.004, f"kissing r = {got['kissing_distance']} (1.1)"),
+                  (abs(got["kiss_restitution"] - e) < 1e-9, f"restitution {got['kiss_restitution']} ({e})"),
+                  (abs(got["overtake_time"] - overtake) < 1e-6, f"overtaking t = {got['overtake_time']} ({overtake})")]
+        for ok, what in checks:
+            print(f"{'ok  ' if ok else 'FAIL'} e = {e}: {what}")
+            failures += not ok
+    no_v = dkt_events(*synthetic_collision(0.5)[:5])
+    print(f"{'ok  ' if no_v['kiss_restitution'] is None else 'FAIL'} no velocities: no restitution")
+    failures += no_v["kiss_restitution"] is not None
+    return 1 if failures else 0
+
+
 if __name__ == "__main__":
+    if sys.argv[1:] == ["selftest"]:
+        sys.exit(selftest())
     main()
