@@ -81,10 +81,14 @@ def kiss_restitution(t, parting, t_kiss, window=1.0):
     return float(max(parting[after].max(), 0.0) / -parting[before].min())
 
 
+def bodies_events(b, diameter=1.0):
+    """dkt_events of the two bodies {0: trailing, 1: leading} read from a run's bodies.csv."""
+    return dkt_events(b[0]["t"], b[0]["x"], b[0]["y"], b[1]["x"], b[1]["y"], diameter, b[0]["v"], b[1]["v"])
+
+
 def run_events(run_dir, diameter=1.0):
     """dkt_events of the two bodies of an isph run folder."""
-    b = two_bodies(read_bodies(run_dir), run_dir)
-    return dkt_events(b[0]["t"], b[0]["x"], b[0]["y"], b[1]["x"], b[1]["y"], diameter, b[0]["v"], b[1]["v"])
+    return bodies_events(two_bodies(read_bodies(run_dir), run_dir), diameter)
 
 
 def two_bodies(bodies, run_dir):
@@ -204,7 +208,7 @@ def main():
     report = {"definition": f"kissing: first local minimum of the centre distance below {KISS_FACTOR} d; "
                             "overtaking: first time y0 < y1", "runs": [], "references": {}}
     for label, run_dir, b in zip(labels, args.run_dirs, runs):
-        e = dkt_events(b[0]["t"], b[0]["x"], b[0]["y"], b[1]["x"], b[1]["y"], args.diameter, b[0]["v"], b[1]["v"])
+        e = bodies_events(b, args.diameter)
         report["runs"].append({"label": label, "run_dir": str(run_dir), **e})
         print(f"{label}: {describe(e)}")
     for stem in sorted(set(curves) | set(published)):
@@ -231,7 +235,7 @@ def synthetic_collision(restitution, dt=0.01):
     sideways while the trailing one falls at -1.5 and the leading one at -0.5. Returns t, x0, y0, x1, y1,
     v0, v1 and the exact overtaking time."""
     t = np.arange(0.0, 12.0 + dt / 2, dt)
-    closing = 0.3
+    closing, overtaking_rate = 0.3, 1.0  # v1 - v0 before the kiss; v1 - v0 from t = 6 on
     after = (-2.1 + restitution * closing) / 2, (-2.1 - restitution * closing) / 2
     v0 = np.where(t < 3.0, -1.2, np.where(t < 6.0, after[0], -1.5))
     v1 = np.where(t < 3.0, -0.9, np.where(t < 6.0, after[1], -0.5))
@@ -239,7 +243,7 @@ def synthetic_collision(restitution, dt=0.01):
     y0 = 20.0 + np.concatenate(([0.0], np.cumsum(v0[:-1] * dt)))  # exact for a velocity constant over each step
     y1 = 18.0 + np.concatenate(([0.0], np.cumsum(v1[:-1] * dt)))
     gap_at_6 = 1.1 + restitution * closing * 3.0
-    return t, 4.0 + drift, y0, 4.0 - drift, y1, v0, v1, 6.0 + gap_at_6 / 1.0
+    return t, 4.0 + drift, y0, 4.0 - drift, y1, v0, v1, 6.0 + gap_at_6 / overtaking_rate
 
 
 def selftest():
