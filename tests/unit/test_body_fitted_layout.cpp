@@ -156,6 +156,36 @@ TEST(BodyFittedLayout, BodyAcrossAPeriodicSeam) {
   EXPECT_LE(std::abs(s.area_error[0]), 0.01);
 }
 
+// The largest distance from the mirror image of a point (about x = mirror_x) to the nearest point, up to dx.
+double mirror_mismatch(const std::vector<Vec2>& x, double mirror_x) {
+  PointHash hash({-1.0, -1.0}, {2.0 * mirror_x + 1.0, 10.0}, Domain{}, kDx);
+  for (const Vec2 p : x) hash.add(p);
+  double worst = 0.0;
+  for (const Vec2 p : x) {
+    double nearest = kDx;
+    hash.for_each_within({2.0 * mirror_x - p.x, p.y}, kDx,
+                         [&](std::size_t, Vec2 d) { nearest = std::min(nearest, norm(d)); });
+    worst = std::max(worst, nearest);
+  }
+  return worst;
+}
+
+// A problem mirror-symmetric about the box's centre line x = W/2 (a shape symmetric about its own axis,
+// standing on it) gets a mirror-symmetric layout: the image of every particle is a particle, to 1e-3 dx
+// (round-off that the packing's iterations grow: 1e-4 dx for the ellipse, 1e-12 dx for the disk; layers
+// sampled from angle 0 and a core filled without regard to the axis were up to 0.6 dx off).
+TEST(BodyFittedLayout, IsMirrorSymmetricWhereTheProblemIs) {
+  const Domain box{3.0, 3.0};
+  const Shape disk = Shape::disk(1.0), ellipse = Shape::ellipse({0.25, 0.5}),
+              trapezoid = Shape::polygon({{-0.5, 0.0}, {0.5, 0.0}, {0.25, 0.4}, {-0.25, 0.4}});
+  for (const auto& [name, shape] : {std::pair{"disk on the axis", &disk}, std::pair{"ellipse on the axis", &ellipse},
+                                    std::pair{"trapezoid on the axis", &trapezoid}}) {
+    std::vector<Vec2> x;
+    check_layout(name, box, {{shape, {1.5, 1.4}, 0.0}}, x);
+    EXPECT_LT(mirror_mismatch(x, 0.5 * box.width), 1e-3 * kDx) << name;
+  }
+}
+
 TEST(BodyFittedLayout, ThePapersBoxHoldsOneParticlePerDxSquared) {  // its time printed, not tested
   const Domain box{8.0, 24.0};
   const Shape disk = Shape::disk(1.0);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <queue>
 
 #include "isph/particles/point_hash.hpp"
@@ -50,17 +51,24 @@ std::vector<Vec2> level_points(const DistanceField& field, double level, double 
 
 // Core points to the body's area (area / dx^2 less the points so far), each at the grid node furthest from
 // every point placed (by a lazy max-heap of the gaps), among the nodes deeper than core_start and
-// keep_spacing from every held point (which the packing cannot move apart).
+// keep_spacing from every held point (which the packing cannot move apart). A shape mirror-symmetric about
+// its axis x = 0 gets a core that is too: a node off the axis is placed with its mirror image, or not at all.
 void fill_core(const Shape& shape, double dx, const std::vector<Vec2>& held, PointHash& kept,
                std::vector<DeepPoint>& deep) {
   long count = std::lround(shape.area() / (dx * dx) - static_cast<double>(kept.size()));
   if (count <= 0) return;
-  const double r = shape.bounding_radius() + dx, cap = core_cap * dx;
+  const double r = shape.bounding_radius() + dx, cap = core_cap * dx, cell = 0.25 * dx;
   PointHash held_hash({-r, -r}, {r, r}, Domain{}, keep_spacing * dx);
   for (const Vec2 p : held) held_hash.add(p);
+  const DistanceField field(shape, cell, dx);
   std::vector<Vec2> nodes;
-  for (const Vec2 n : DistanceField(shape, 0.25 * dx, dx).nodes_below(-core_start * dx))
+  for (const Vec2 n : field.nodes_below(-core_start * dx))
     if (held_hash.clear(n, keep_spacing * dx)) nodes.push_back(n);
+  // The node at each grid position, for a node's mirror image (nodes lie at whole multiples of the cell).
+  auto grid_key = [cell](Vec2 p) { return std::pair{std::lround(p.x / cell), std::lround(p.y / cell)}; };
+  std::map<std::pair<long, long>, std::size_t> node_at;
+  if (field.mirror_symmetric())
+    for (std::size_t j = 0; j < nodes.size(); ++j) node_at[grid_key(nodes[j])] = j;
   PointHash near({-r, -r}, {r, r}, Domain{}, cap);
   for (const Vec2 n : nodes) near.add(n);
   std::vector<double> gap(nodes.size(), cap);
@@ -68,11 +76,7 @@ void fill_core(const Shape& shape, double dx, const std::vector<Vec2>& held, Poi
     near.for_each_within(kept[k], cap, [&](std::size_t j, Vec2 d) { gap[j] = std::min(gap[j], norm(d)); });
   std::priority_queue<std::pair<double, std::size_t>> heap;
   for (std::size_t j = 0; j < nodes.size(); ++j) heap.push({gap[j], j});
-  while (count > 0 && !heap.empty()) {
-    const auto [g, k] = heap.top();
-    heap.pop();
-    if (g != gap[k]) continue;  // stale
-    if (g < 0.5 * dx) break;    // closer: the packing may not part them
+  auto place = [&](std::size_t k) {
     const Vec2 p = nodes[k];
     deep.push_back({p, std::min(core_clearance * dx, -shape.signed_distance(p))});
     kept.add(p);
@@ -80,6 +84,20 @@ void fill_core(const Shape& shape, double dx, const std::vector<Vec2>& held, Poi
     near.for_each_within(p, cap, [&](std::size_t j, Vec2 d) {
       if (norm(d) < gap[j]) heap.push({gap[j] = norm(d), j});
     });
+  };
+  while (count > 0 && !heap.empty()) {
+    const auto [g, k] = heap.top();
+    heap.pop();
+    if (g != gap[k]) continue;  // stale
+    if (g < 0.5 * dx) break;    // closer: the packing may not part them
+    if (node_at.empty() || nodes[k].x == 0.0) {
+      place(k);
+      continue;
+    }
+    const auto twin = node_at.find(grid_key({-nodes[k].x, nodes[k].y}));
+    if (twin == node_at.end() || 2.0 * std::abs(nodes[k].x) < 0.5 * dx || count < 2) continue;
+    place(k);
+    place(twin->second);
   }
 }
 

@@ -80,6 +80,14 @@ DistanceField::DistanceField(const Shape& shape, double cell, double reach)
       phi_[static_cast<std::size_t>(j) * nodes() + i] = shape.signed_distance(node(i, j));
 }
 
+bool DistanceField::mirror_symmetric() const {
+  const double tolerance = 1e-9 * cell_;
+  for (int j = 0; j < nodes(); ++j)
+    for (int i = 0; i < n_; ++i)
+      if (std::abs(value(i, j) - value(nodes() - 1 - i, j)) > tolerance) return false;
+  return true;
+}
+
 double DistanceField::deepest() const { return -*std::min_element(phi_.begin(), phi_.end()); }
 
 std::vector<Vec2> DistanceField::nodes_below(double level) const {
@@ -180,11 +188,15 @@ std::vector<Vec2> sample_contour(const Shape& shape, double level, const std::ve
   auto parts = [&](double length) { return std::max(1, static_cast<int>(std::lround(length / spacing))); };
   std::vector<Vec2> out;
   if (corners.empty()) {
-    // No corner: start at the point furthest along +x (angle 0 on a circle about the centroid).
-    const Piece all{
-        static_cast<std::size_t>(
-            std::max_element(v.begin(), v.end(), [](Vec2 a, Vec2 b) { return a.x < b.x; }) - v.begin()),
-        v.size()};
+    // No corner: start where the curve crosses the axis x = 0 highest (a vertex: the grid has nodes on the
+    // axis; angle pi/2 on a circle about the centroid), so that the points of a shape mirror-symmetric about
+    // that axis are too; a curve that does not cross it, at its highest point.
+    const double on_axis = 1e-9 * spacing;
+    auto lower = [on_axis](Vec2 a, Vec2 b) {
+      const bool a_on = std::abs(a.x) <= on_axis, b_on = std::abs(b.x) <= on_axis;
+      return a_on != b_on ? b_on : a.y < b.y;
+    };
+    const Piece all{static_cast<std::size_t>(std::max_element(v.begin(), v.end(), lower) - v.begin()), v.size()};
     divide(v, all, parts(arc_length(v, all)), out);
   } else {
     for (std::size_t c = 0; c < corners.size(); ++c) {

@@ -14,6 +14,9 @@ class DistanceField {
   DistanceField(const Shape& shape, double cell, double reach);
 
   const Shape& shape() const { return *shape_; }
+  // Whether phi(-x, y) = phi(x, y) at every node (to 1e-9 of a cell): the shape mirror-symmetric about the
+  // axis x = 0 of its frame.
+  bool mirror_symmetric() const;
   // The largest depth -phi over the nodes (the centroid is one of them).
   double deepest() const;
   // The nodes where phi < level.
@@ -39,7 +42,7 @@ Vec2 project_to_level(const Shape& shape, double level, Vec2 p);
 
 // Points along one closed curve of phi = level (a contour of a DistanceField): a point at each corner of the
 // curve, and each piece between corners (the whole curve where it has none) divided into equal arcs as near
-// `spacing` as a whole number of them allows.
+// `spacing` as a whole number of them allows, a curve without corners from its highest point (+y).
 std::vector<Vec2> sample_contour(const Shape& shape, double level, const std::vector<Vec2>& contour,
                                  double spacing);
 
