@@ -178,8 +178,9 @@ TEST(BodyFittedLayout, IsMirrorSymmetricWhereTheProblemIs) {
   const Domain box{3.0, 3.0};
   const Shape disk = Shape::disk(1.0), ellipse = Shape::ellipse({0.25, 0.5}),
               trapezoid = Shape::polygon({{-0.5, 0.0}, {0.5, 0.0}, {0.25, 0.4}, {-0.25, 0.4}});
-  for (const auto& [name, shape] : {std::pair{"disk on the axis", &disk}, std::pair{"ellipse on the axis", &ellipse},
-                                    std::pair{"trapezoid on the axis", &trapezoid}}) {
+  for (const auto& [name, shape] :
+       {std::pair{"disk on the axis", &disk}, std::pair{"ellipse on the axis", &ellipse},
+        std::pair{"trapezoid on the axis", &trapezoid}}) {
     std::vector<Vec2> x;
     check_layout(name, box, {{shape, {1.5, 1.4}, 0.0}}, x);
     EXPECT_LT(mirror_mismatch(x, 0.5 * box.width), 1e-3 * kDx) << name;

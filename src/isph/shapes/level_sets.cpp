@@ -196,7 +196,8 @@ std::vector<Vec2> sample_contour(const Shape& shape, double level, const std::ve
       const bool a_on = std::abs(a.x) <= on_axis, b_on = std::abs(b.x) <= on_axis;
       return a_on != b_on ? b_on : a.y < b.y;
     };
-    const Piece all{static_cast<std::size_t>(std::max_element(v.begin(), v.end(), lower) - v.begin()), v.size()};
+    const Piece all{static_cast<std::size_t>(std::max_element(v.begin(), v.end(), lower) - v.begin()),
+                    v.size()};
     divide(v, all, parts(arc_length(v, all)), out);
   } else {
     for (std::size_t c = 0; c < corners.size(); ++c) {

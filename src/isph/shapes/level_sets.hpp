@@ -42,7 +42,7 @@ Vec2 project_to_level(const Shape& shape, double level, Vec2 p);
 
 // Points along one closed curve of phi = level (a contour of a DistanceField): a point at each corner of the
 // curve, and each piece between corners (the whole curve where it has none) divided into equal arcs as near
-// `spacing` as a whole number of them allows, a curve without corners from its highest point (+y).
+// `spacing` as a whole number of them allows; a curve without corners from where it crosses x = 0 highest.
 std::vector<Vec2> sample_contour(const Shape& shape, double level, const std::vector<Vec2>& contour,
                                  double spacing);
 
