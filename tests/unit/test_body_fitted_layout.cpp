@@ -187,6 +187,16 @@ TEST(BodyFittedLayout, IsMirrorSymmetricWhereTheProblemIs) {
   }
 }
 
+// The area comes before the symmetry: an ellipse two spacings thin (the Jeffery case's, b = 2 dx), whose
+// mirror-symmetric core cannot reach area / dx^2, keeps its area to within one particle.
+TEST(BodyFittedLayout, AThinSymmetricBodyKeepsItsArea) {
+  const Domain box{1.0, 1.0};
+  const Shape ellipse = Shape::ellipse({4.0 * kDx, 2.0 * kDx});
+  std::vector<Vec2> x;
+  const Statistics s = check_layout("ellipse 8 x 4 dx", box, {{&ellipse, {0.5, 0.5}, 1.5707963267948966}}, x);
+  EXPECT_LE(std::abs(s.area_error[0]) * ellipse.area() / (kDx * kDx), 1.0);
+}
+
 TEST(BodyFittedLayout, ThePapersBoxHoldsOneParticlePerDxSquared) {  // its time printed, not tested
   const Domain box{8.0, 24.0};
   const Shape disk = Shape::disk(1.0);

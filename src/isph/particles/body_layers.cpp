@@ -17,6 +17,9 @@ constexpr double grid_cell = 0.125;      // in dx: the cells the level sets are 
 constexpr double core_cap = 1.5;         // in dx: core gaps are measured up to this
 constexpr double core_clearance = 0.75;  // in dx: how near the outline the packing may bring a solid point
 constexpr double core_start = 0.3;       // in dx: how near the outline a core point may start
+constexpr double core_cell = 0.25;       // in dx: the grid whose nodes the core points are taken from
+constexpr double pair_spacing = 0.7;     // in dx: the least spacing of a layout (body_fitted.cpp), which a
+                                         // mirror pair keeps so that neither of it is dropped there
 
 // The points of phi = level, every closed curve of it sampled at spacing dx, less those of a thin part: a
 // point with another point of the level within keep_spacing that is not its neighbour along the curve.
@@ -51,23 +54,23 @@ std::vector<Vec2> level_points(const DistanceField& field, double level, double 
 
 // Core points to the body's area (area / dx^2 less the points so far), each at the grid node furthest from
 // every point placed (by a lazy max-heap of the gaps), among the nodes deeper than core_start and
-// keep_spacing from every held point (which the packing cannot move apart). A shape mirror-symmetric about
-// its axis x = 0 gets a core that is too: a node off the axis is placed with its mirror image, or not at all.
-void fill_core(const Shape& shape, double dx, const std::vector<Vec2>& held, PointHash& kept,
+// keep_spacing from every held point (which the packing cannot move apart). `mirrored` (a shape symmetric
+// about its axis x = 0): a node off the axis is placed with its mirror image or not at all, and none nearer
+// than pair_spacing to a point placed. Returns how many points it could not place.
+long fill_core(const Shape& shape, double dx, const std::vector<Vec2>& held, bool mirrored, PointHash& kept,
                std::vector<DeepPoint>& deep) {
   long count = std::lround(shape.area() / (dx * dx) - static_cast<double>(kept.size()));
-  if (count <= 0) return;
-  const double r = shape.bounding_radius() + dx, cap = core_cap * dx, cell = 0.25 * dx;
+  if (count <= 0) return 0;
+  const double r = shape.bounding_radius() + dx, cap = core_cap * dx, cell = core_cell * dx;
   PointHash held_hash({-r, -r}, {r, r}, Domain{}, keep_spacing * dx);
   for (const Vec2 p : held) held_hash.add(p);
-  const DistanceField field(shape, cell, dx);
   std::vector<Vec2> nodes;
-  for (const Vec2 n : field.nodes_below(-core_start * dx))
+  for (const Vec2 n : DistanceField(shape, cell, dx).nodes_below(-core_start * dx))
     if (held_hash.clear(n, keep_spacing * dx)) nodes.push_back(n);
   // The node at each grid position, for a node's mirror image (nodes lie at whole multiples of the cell).
   auto grid_key = [cell](Vec2 p) { return std::pair{std::lround(p.x / cell), std::lround(p.y / cell)}; };
   std::map<std::pair<long, long>, std::size_t> node_at;
-  if (field.mirror_symmetric())
+  if (mirrored)
     for (std::size_t j = 0; j < nodes.size(); ++j) node_at[grid_key(nodes[j])] = j;
   PointHash near({-r, -r}, {r, r}, Domain{}, cap);
   for (const Vec2 n : nodes) near.add(n);
@@ -85,20 +88,22 @@ void fill_core(const Shape& shape, double dx, const std::vector<Vec2>& held, Poi
       if (norm(d) < gap[j]) heap.push({gap[j] = norm(d), j});
     });
   };
+  const double closest = (mirrored ? pair_spacing : 0.5) * dx;  // below 0.5 dx the packing may not part them
   while (count > 0 && !heap.empty()) {
     const auto [g, k] = heap.top();
     heap.pop();
     if (g != gap[k]) continue;  // stale
-    if (g < 0.5 * dx) break;    // closer: the packing may not part them
-    if (node_at.empty() || nodes[k].x == 0.0) {
+    if (g < closest) break;
+    if (!mirrored || nodes[k].x == 0.0) {
       place(k);
       continue;
     }
     const auto twin = node_at.find(grid_key({-nodes[k].x, nodes[k].y}));
-    if (twin == node_at.end() || 2.0 * std::abs(nodes[k].x) < 0.5 * dx || count < 2) continue;
+    if (twin == node_at.end() || 2.0 * std::abs(nodes[k].x) < keep_spacing * dx || count < 2) continue;
     place(k);
     place(twin->second);
   }
+  return count;
 }
 
 }  // namespace
@@ -120,7 +125,15 @@ BodyLayers body_layers(const Shape& shape, double dx, int outer_count) {
       else
         layers.deep.push_back({p, core_clearance * dx});
     }
-  fill_core(shape, dx, layers.held, kept, layers.deep);
+  // A mirror-symmetric core where the shape is symmetric and such a core reaches the area; else (an odd point
+  // that no node on the axis can take, a body a few dx thin) the area first, without regard to the axis.
+  PointHash kept_mirrored = kept;
+  std::vector<DeepPoint> deep_mirrored = layers.deep;
+  if (DistanceField(shape, core_cell * dx, dx).mirror_symmetric() &&
+      fill_core(shape, dx, layers.held, true, kept_mirrored, deep_mirrored) == 0)
+    layers.deep = std::move(deep_mirrored);
+  else
+    fill_core(shape, dx, layers.held, false, kept, layers.deep);
   for (int m = 1; m <= outer_count; ++m) layers.outer.push_back(level_points(field, (m - 0.5) * dx, dx));
   return layers;
 }
