@@ -22,7 +22,8 @@ struct BodyLayers {
 // The layers of a shape: `outer_count` outer level sets; inside, the level sets while the shape is dx/2
 // deeper still behind them and as many core points as the area asks for (area / dx^2 in all). No two points
 // of one level set closer than 0.75 dx, nor two solid points; where a level set folds back on itself
-// closer than that (a thin part), none of its points there.
+// closer than that (a thin part), none of its points there. A shape mirror-symmetric about its axis x = 0
+// gets layers that are too, and a core that is too where such a core reaches the area.
 BodyLayers body_layers(const Shape& shape, double dx, int outer_count);
 
 }  // namespace isph
