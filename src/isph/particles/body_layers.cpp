@@ -52,21 +52,27 @@ std::vector<Vec2> level_points(const DistanceField& field, double level, double 
   return out;
 }
 
-// Core points to the body's area (area / dx^2 less the points so far), each at the grid node furthest from
-// every point placed (by a lazy max-heap of the gaps), among the nodes deeper than core_start and
-// keep_spacing from every held point (which the packing cannot move apart). `mirrored` (a shape symmetric
-// about its axis x = 0): a node off the axis is placed with its mirror image or not at all, and none nearer
-// than pair_spacing to a point placed. Returns how many points it could not place.
-long fill_core(const Shape& shape, double dx, const std::vector<Vec2>& held, bool mirrored, PointHash& kept,
+// The grid nodes a core point may take: deeper than core_start and keep_spacing from every held point
+// (which the packing cannot move apart).
+std::vector<Vec2> core_nodes(const Shape& shape, double dx, const std::vector<Vec2>& held) {
+  const double r = shape.bounding_radius() + dx;
+  PointHash held_hash({-r, -r}, {r, r}, Domain{}, keep_spacing * dx);
+  for (const Vec2 p : held) held_hash.add(p);
+  std::vector<Vec2> nodes;
+  for (const Vec2 n : DistanceField(shape, core_cell * dx, dx).nodes_below(-core_start * dx))
+    if (held_hash.clear(n, keep_spacing * dx)) nodes.push_back(n);
+  return nodes;
+}
+
+// Core points to the body's area (area / dx^2 less the points so far), each at the node furthest from every
+// point placed (by a lazy max-heap of the gaps). `mirrored` (a shape symmetric about its axis x = 0): a node
+// off the axis is placed with its mirror image or not at all, and none nearer than pair_spacing to a point
+// placed. Returns how many points it could not place.
+long fill_core(const Shape& shape, double dx, const std::vector<Vec2>& nodes, bool mirrored, PointHash& kept,
                std::vector<DeepPoint>& deep) {
   long count = std::lround(shape.area() / (dx * dx) - static_cast<double>(kept.size()));
   if (count <= 0) return 0;
   const double r = shape.bounding_radius() + dx, cap = core_cap * dx, cell = core_cell * dx;
-  PointHash held_hash({-r, -r}, {r, r}, Domain{}, keep_spacing * dx);
-  for (const Vec2 p : held) held_hash.add(p);
-  std::vector<Vec2> nodes;
-  for (const Vec2 n : DistanceField(shape, cell, dx).nodes_below(-core_start * dx))
-    if (held_hash.clear(n, keep_spacing * dx)) nodes.push_back(n);
   // The node at each grid position, for a node's mirror image (nodes lie at whole multiples of the cell).
   auto grid_key = [cell](Vec2 p) { return std::pair{std::lround(p.x / cell), std::lround(p.y / cell)}; };
   std::map<std::pair<long, long>, std::size_t> node_at;
@@ -127,13 +133,15 @@ BodyLayers body_layers(const Shape& shape, double dx, int outer_count) {
     }
   // A mirror-symmetric core where the shape is symmetric and such a core reaches the area; else (an odd point
   // that no node on the axis can take, a body a few dx thin) the area first, without regard to the axis.
-  PointHash kept_mirrored = kept;
-  std::vector<DeepPoint> deep_mirrored = layers.deep;
-  if (DistanceField(shape, core_cell * dx, dx).mirror_symmetric() &&
-      fill_core(shape, dx, layers.held, true, kept_mirrored, deep_mirrored) == 0)
-    layers.deep = std::move(deep_mirrored);
-  else
-    fill_core(shape, dx, layers.held, false, kept, layers.deep);
+  const std::vector<Vec2> nodes = core_nodes(shape, dx, layers.held);
+  bool filled = false;
+  if (field.mirror_symmetric()) {
+    PointHash kept_mirrored = kept;
+    std::vector<DeepPoint> deep_mirrored = layers.deep;
+    filled = fill_core(shape, dx, nodes, true, kept_mirrored, deep_mirrored) == 0;
+    if (filled) layers.deep = std::move(deep_mirrored);
+  }
+  if (!filled) fill_core(shape, dx, nodes, false, kept, layers.deep);
   for (int m = 1; m <= outer_count; ++m) layers.outer.push_back(level_points(field, (m - 0.5) * dx, dx));
   return layers;
 }
