@@ -4,7 +4,7 @@ MAKEFLAGS += --no-print-directory
 DEMO_DIR ?= results/demo
 DEMO_RESOLUTION ?= 8
 
-.PHONY: deps build test fuzz fuzz-runs demo demo-suspension bench study convergence sensitivity verify verify-convergence dkt clean
+.PHONY: deps build test fuzz fuzz-runs demo demo-suspension bench bench-smoke study convergence sensitivity verify verify-convergence dkt clean
 
 deps:
 	@bash tools/install-deps.sh
@@ -46,10 +46,17 @@ demo-suspension: build
 	@/usr/bin/python3 tools/animate.py $(SUSPENSION_DIR) --out $(SUSPENSION_DIR)/sedimentation.mp4 \
 	    --colour speed --still $(SUSPENSION_DIR)/sedimentation.png
 
+BENCH_BINARIES = isph isph_bench isph_bench_bodies isph_bench_checkpoint isph_two_rank_solve
 bench: deps
 	@cmake --preset release >/dev/null
-	@cmake --build build --target isph isph_bench isph_bench_bodies isph_two_rank_solve -j $(JOBS)
+	@cmake --build build --target $(BENCH_BINARIES) -j $(JOBS)
 	@/usr/bin/python3 tools/bench.py
+
+# Every benchmark binary once at its smallest size for the least time (CI): it must run, its times mean nothing.
+bench-smoke: deps
+	@cmake --preset release >/dev/null
+	@cmake --build build --target $(BENCH_BINARIES) -j $(JOBS)
+	@/usr/bin/python3 tools/bench.py --smoke
 
 study: build
 	@/usr/bin/python3 tools/study.py paper

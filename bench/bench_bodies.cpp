@@ -6,6 +6,7 @@
 
 #include <map>
 #include <memory>
+#include <vector>
 
 #include "isph/model/model.hpp"
 #include "isph/stepping/simulation.hpp"
@@ -17,10 +18,18 @@ using isph::Simulation;
 constexpr double bench_dt = 0.02;
 constexpr int resolution = 8;  // d/dx: a 62.5 x 62.5 box holds 250,000 particles
 
-Simulation& scene(int bodies) {
-  static std::map<int, std::unique_ptr<Simulation>> scenes;
-  auto& slot = scenes[bodies];
-  if (!slot) {
+// The scene of each body count: its model and its state one step after release, built once. Every benchmark
+// steps or times a Simulation of its own made from them (outside the timed loop), so that no benchmark sees
+// what another one did to its scene.
+struct Scene {
+  isph::Model model;
+  isph::State state;
+};
+
+const Scene& scene(int bodies) {
+  static std::map<int, Scene> scenes;
+  auto found = scenes.find(bodies);
+  if (found == scenes.end()) {
     isph::Model c;
     c.name = "bench_bodies";
     c.domain = isph::Domain(62.5, 62.5);
@@ -35,13 +44,22 @@ Simulation& scene(int bodies) {
       body.density_ratio = 2.0;
       c.bodies.push_back(body);
     }
-    slot = std::make_unique<Simulation>(c);
-    slot->advance();
-    slot->find_neighbours();
-    slot->update_phases();
-    slot->predict(bench_dt);
+    Simulation sim(c);
+    sim.advance();
+    found = scenes.emplace(bodies, Scene{c, sim.state()}).first;
   }
-  return *slot;
+  return found->second;
+}
+
+// A simulation of the scene in the middle of a step, where the body phases run: neighbours, phases and the
+// predictor (with its projection and contact) done.
+std::unique_ptr<Simulation> mid_step(const benchmark::State& state) {
+  const Scene& s = scene(static_cast<int>(state.range(0)));
+  auto sim = std::make_unique<Simulation>(s.model, s.state);
+  sim->find_neighbours();
+  sim->update_phases();
+  sim->predict(bench_dt);
+  return sim;
 }
 
 void count(benchmark::State& state, const Simulation& sim) {
@@ -52,32 +70,44 @@ void count(benchmark::State& state, const Simulation& sim) {
   state.counters["solid_particles"] = static_cast<double>(solid);
 }
 
+// Each call below starts from the same inputs (the state before the step and the predictor's motions), so
+// that repeating it times the same work.
 void BM_RigidProjection(benchmark::State& state) {  // Eq. (9)-(11) for every body
-  Simulation& sim = scene(static_cast<int>(state.range(0)));
-  for (auto _ : state) sim.project_bodies_at_u_star(sim.time() + bench_dt);
-  count(state, sim);
+  const auto sim = mid_step(state);
+  for (auto _ : state) sim->project_bodies_at_u_star(sim->time() + bench_dt);
+  count(state, *sim);
 }
 
 void BM_Contact(benchmark::State& state) {  // pair search, sub-stepped contact, impulse to the particles
-  Simulation& sim = scene(static_cast<int>(state.range(0)));
-  for (auto _ : state) sim.apply_contact(bench_dt);
-  count(state, sim);
+  const auto sim = mid_step(state);
+  for (auto _ : state) sim->apply_contact(bench_dt);
+  count(state, *sim);
 }
 
 void BM_OverlapCheck(benchmark::State& state) {
-  Simulation& sim = scene(static_cast<int>(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(sim.closest_approach());
-  count(state, sim);
+  const auto sim = mid_step(state);
+  for (auto _ : state) benchmark::DoNotOptimize(sim->closest_approach());
+  count(state, *sim);
 }
 
+// A body update moves the bodies on from where the last one left them (by the step and the contact's
+// displacement), so the bodies are put back, untimed, before each.
 void BM_BodyUpdate(benchmark::State& state) {  // Eq. (17) for the bodies, their particles placed rigidly
-  Simulation& sim = scene(static_cast<int>(state.range(0)));
-  for (auto _ : state) sim.move_bodies(1e-9);  // a vanishing step: the bodies stay where they are
-  count(state, sim);
+  const auto sim = mid_step(state);
+  std::vector<isph::BodyState> start;
+  for (const auto& b : sim->bodies()) start.push_back(b.state);
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (std::size_t b = 0; b < start.size(); ++b) sim->bodies()[b].state = start[b];
+    state.ResumeTiming();
+    sim->move_bodies(1e-9);  // a vanishing step
+  }
+  count(state, *sim);
 }
 
 void BM_WholeStep(benchmark::State& state) {  // everything, for the share of the body phases
-  Simulation& sim = scene(static_cast<int>(state.range(0)));
+  const Scene& s = scene(static_cast<int>(state.range(0)));
+  Simulation sim(s.model, s.state);
   for (auto _ : state) sim.advance();
   count(state, sim);
 }

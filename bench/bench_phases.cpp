@@ -19,11 +19,18 @@ constexpr double bench_dt = 0.05;
 // preconditioner of that step.
 enum class Scene { c100, c100a_stiff_block, c100a_jacobi, c100a_amg };
 
-// One simulation per resolution and scene, built on first use and shared by the benchmarks of that resolution.
-Simulation& scene(int resolution, Scene kind = Scene::c100) {
-  static std::map<std::pair<int, Scene>, std::unique_ptr<Simulation>> scenes;
-  auto& slot = scenes[{resolution, kind}];
-  if (!slot) {
+// The model of each resolution and scene and its state two steps after release, built once. Every benchmark
+// times a Simulation of its own made from them (outside the timed loop), so that no benchmark sees what
+// another one did to its scene.
+struct Start {
+  isph::Model model;
+  isph::State state;
+};
+
+const Start& start(int resolution, Scene kind) {
+  static std::map<std::pair<int, Scene>, Start> starts;
+  auto found = starts.find({resolution, kind});
+  if (found == starts.end()) {
     isph::Model c;
     c.name = "bench";
     c.bodies.push_back(isph::BodySpec{});
@@ -31,21 +38,31 @@ Simulation& scene(int resolution, Scene kind = Scene::c100) {
       c.numerics.viscosity_blending = c.numerics.density_blending = isph::Blending::arithmetic;
       c.numerics.viscous_step = isph::ViscousStep::backward_euler;
       c.numerics.viscous_preconditioner = kind == Scene::c100a_jacobi ? isph::ViscousPreconditioner::jacobi
-                                          : kind == Scene::c100a_amg  ? isph::ViscousPreconditioner::amg
-                                                                      : isph::ViscousPreconditioner::stiff_block;
+                                          : kind == Scene::c100a_amg
+                                              ? isph::ViscousPreconditioner::amg
+                                              : isph::ViscousPreconditioner::stiff_block;
     }
     c.numerics.resolution = resolution;
     c.output.snapshot_interval = 0.0;
     c.output.plots = false;
-    slot = std::make_unique<Simulation>(c);
-    for (int s = 0; s < 2; ++s) slot->advance();
-    slot->find_neighbours();
-    slot->update_phases();
-    slot->predict(bench_dt);
-    double divergence = 0.0;
-    slot->assemble_pressure(bench_dt, divergence);
+    Simulation sim(c);
+    for (int s = 0; s < 2; ++s) sim.advance();
+    found = starts.emplace(std::pair{resolution, kind}, Start{c, sim.state()}).first;
   }
-  return *slot;
+  return found->second;
+}
+
+// A simulation of the scene at the benchmark's resolution in the middle of its third step, with every
+// phase's inputs in place: neighbours, phases, the predictor and the pressure system.
+std::unique_ptr<Simulation> scene(const benchmark::State& state, Scene kind = Scene::c100) {
+  const Start& s = start(static_cast<int>(state.range(0)), kind);
+  auto sim = std::make_unique<Simulation>(s.model, s.state);
+  sim->find_neighbours();
+  sim->update_phases();
+  sim->predict(bench_dt);
+  double divergence = 0.0;
+  sim->assemble_pressure(bench_dt, divergence);
+  return sim;
 }
 
 void count(benchmark::State& state, const Simulation& sim) {
@@ -55,60 +72,73 @@ void count(benchmark::State& state, const Simulation& sim) {
 }
 
 void BM_NeighbourBuild(benchmark::State& state) {
-  Simulation& sim = scene(static_cast<int>(state.range(0)));
-  for (auto _ : state) sim.find_neighbours();
-  count(state, sim);
-  state.counters["pairs_per_particle"] = static_cast<double>(sim.neighbour_pairs()) / sim.particles().size();
+  const auto sim = scene(state);
+  for (auto _ : state) sim->find_neighbours();
+  count(state, *sim);
+  state.counters["pairs_per_particle"] =
+      static_cast<double>(sim->neighbour_pairs()) / sim->particles().size();
 }
 
 void BM_DensityColourCorrection(benchmark::State& state) {  // psi, Eq. (6)-(8), corrective tensor
-  Simulation& sim = scene(static_cast<int>(state.range(0)));
-  for (auto _ : state) sim.update_phases();
-  count(state, sim);
+  const auto sim = scene(state);
+  for (auto _ : state) sim->update_phases();
+  count(state, *sim);
+}
+
+// One predictor of the third step. The implicit one starts its solve from the last step's div tau, which a
+// predictor overwrites with its own: that is put back, untimed, before each call, so that every call solves
+// what the third step solves (else all but the first would start from the answer).
+isph::ViscousSolveReport time_predictor(benchmark::State& state, Scene kind) {
+  const auto sim = scene(state, kind);
+  const auto& last_step = start(static_cast<int>(state.range(0)), kind).state.particles.div_tau;
+  isph::ViscousSolveReport report;
+  for (auto _ : state) {
+    state.PauseTiming();
+    sim->particles().div_tau = last_step;
+    state.ResumeTiming();
+    report = sim->predict(bench_dt);
+  }
+  count(state, *sim);
+  return report;
 }
 
 void BM_ViscousPredictor(benchmark::State& state) {  // Eq. (13) with the nested viscous term
-  Simulation& sim = scene(static_cast<int>(state.range(0)));
-  for (auto _ : state) sim.predict(bench_dt);
-  count(state, sim);
+  time_predictor(state, Scene::c100);
 }
 
-// The predictor of C100A: the implicit viscous solve (its preconditioner set up anew, from u^n) and the
-// rigid projection; against BM_ViscousPredictor, the explicit step's.
+// The predictor of C100A: the implicit viscous solve (its preconditioner set up anew) and the rigid
+// projection; against BM_ViscousPredictor, the explicit step's.
 void BM_ImplicitViscousPredictor(benchmark::State& state, Scene kind) {
-  Simulation& sim = scene(static_cast<int>(state.range(0)), kind);
-  isph::ViscousSolveReport report;
-  for (auto _ : state) report = sim.predict(bench_dt);
-  count(state, sim);
+  const isph::ViscousSolveReport report = time_predictor(state, kind);
   state.counters["iterations"] = report.iterations;
   if (!report.converged) state.SkipWithError("the viscous solve did not converge");
 }
 
 void BM_PressureAssembly(benchmark::State& state) {  // div u*, Eq. (15) in CSR
-  Simulation& sim = scene(static_cast<int>(state.range(0)));
+  const auto sim = scene(state);
   double divergence = 0.0;
-  for (auto _ : state) sim.assemble_pressure(bench_dt, divergence);
-  count(state, sim);
+  for (auto _ : state) sim->assemble_pressure(bench_dt, divergence);
+  count(state, *sim);
 }
 
 void BM_PressureCorrection(benchmark::State& state) {  // Eq. (16) and the rigid projection
-  Simulation& sim = scene(static_cast<int>(state.range(0)));
-  for (auto _ : state) sim.correct(bench_dt);
-  count(state, sim);
+  const auto sim = scene(state);
+  for (auto _ : state) sim->correct(bench_dt);
+  count(state, *sim);
 }
 
 // The PPE solve from a zero initial guess (a cold start: the run itself warm-starts).
 void BM_PressureSolve(benchmark::State& state, isph::LinearSolverKind kind) {
-  Simulation& sim = scene(static_cast<int>(state.range(0)));
-  const auto& A = sim.pressure_system().matrix();
-  const auto& b = sim.pressure_source();
+  const auto sim = scene(state);
+  const auto& A = sim->pressure_system().matrix();
+  const auto& b = sim->pressure_source();
   auto solver = isph::make_linear_solver(kind, 1e-8, 5000);
   isph::SolveReport report;
   for (auto _ : state) {
     isph::Vector x = isph::Vector::Zero(b.size());
     report = solver->solve(A, b, x);
   }
-  count(state, sim);
+  count(state, *sim);
   state.counters["iterations"] = report.iterations;
   state.counters["residual"] = report.residual;
   state.counters["nonzeros_per_row"] = static_cast<double>(A.non_zeros()) / A.rows();
@@ -134,7 +164,8 @@ BENCHMARK(BM_PressureAssembly)->Apply(resolutions);
 BENCHMARK(BM_PressureCorrection)->Apply(resolutions);
 BENCHMARK_CAPTURE(BM_PressureSolve, amg, isph::LinearSolverKind::bicgstab_amg)->Apply(resolutions);
 BENCHMARK_CAPTURE(BM_PressureSolve, ilut, isph::LinearSolverKind::bicgstab_ilut)->Apply(resolutions_to_250k);
-BENCHMARK_CAPTURE(BM_PressureSolve, jacobi, isph::LinearSolverKind::bicgstab_jacobi)->Apply(resolutions_to_250k);
+BENCHMARK_CAPTURE(BM_PressureSolve, jacobi, isph::LinearSolverKind::bicgstab_jacobi)
+    ->Apply(resolutions_to_250k);
 
 }  // namespace
 

@@ -8,10 +8,13 @@
   run.json      the whole-run benchmark: C100 at d/dx = 18 from t = 0 to 40 (its summary.json)
   bodies.json   Google Benchmark output of build/isph_bench_bodies: the body phases at 1-1,000 bodies in a
                 250k-particle box, beside the whole step
+  checkpoint.txt  build/isph_bench_checkpoint: a checkpoint's size, write and read time at d/dx = 18 and 72
   table.md      all of it as tables
 
-usage: bench.py [--quick] [--no-run] [--scaling-only] [--bodies-only]   (--quick: skip the whole run and the 1M-particle sizes;
-                                        --no-run: skip the whole run)
+usage: bench.py [--quick | --smoke] [--no-run] [--scaling-only] [--bodies-only]
+  --quick: skip the whole run and the 1M-particle sizes; --no-run: skip the whole run;
+  --smoke: every benchmark binary once at its smallest size for the least time, into results/bench/smoke/
+           (CI runs it, so that a benchmark that no longer runs fails there; its times mean nothing)
 """
 import json
 import math
@@ -28,20 +31,50 @@ ISPH = ROOT / "build" / "isph"
 RESOLUTIONS = [9, 18, 36, 72]
 
 
-def run_phases(quick):
-    out = OUT / "phases.json"
-    flt = "d_over_dx:(9|18|36)$" if quick else "."
-    subprocess.run([str(ROOT / "build" / "isph_bench"), f"--benchmark_filter={flt}",
-                    f"--benchmark_out={out}", "--benchmark_out_format=json",
-                    "--benchmark_min_time=0.2"], check=True)
-    return json.loads(out.read_text())["benchmarks"]
+class Sizes:
+    """What each part of the benchmark runs: everything (make bench), without 1M particles (--quick), or the
+    smallest size of each for the least time (--smoke)."""
+
+    def __init__(self, argv):
+        self.smoke = "--smoke" in argv
+        quick = "--quick" in argv or self.smoke
+        self.out = OUT / "smoke" if self.smoke else OUT
+        self.phases_filter = "d_over_dx:9/" if self.smoke else "d_over_dx:(9|18|36)/" if quick else "."
+        self.bodies_filter = "bodies:10/" if self.smoke else "."
+        self.min_time = 0.001 if self.smoke else 0.2  # seconds; Google Benchmark runs one iteration at least
+        self.solve_resolutions = RESOLUTIONS[:1] if self.smoke else RESOLUTIONS[:3]
+        self.checkpoint_resolutions = RESOLUTIONS[:1] if self.smoke else [18, 72]
+        self.scaling_resolutions = RESOLUTIONS[:1] if self.smoke else RESOLUTIONS[:3] if quick else RESOLUTIONS
+        self.scaling_steps = 3 if self.smoke else 20
+        self.whole_run = not quick and "--no-run" not in argv
 
 
-def run_bodies():
-    out = OUT / "bodies.json"
-    subprocess.run([str(ROOT / "build" / "isph_bench_bodies"), f"--benchmark_out={out}",
-                    "--benchmark_out_format=json", "--benchmark_min_time=0.2"], check=True)
-    return json.loads(out.read_text())["benchmarks"]
+def google_benchmark(binary, out, flt, sizes):
+    subprocess.run([str(ROOT / "build" / binary), f"--benchmark_filter={flt}", f"--benchmark_out={out}",
+                    "--benchmark_out_format=json", f"--benchmark_min_time={sizes.min_time}"], check=True)
+    text = out.read_text() if out.exists() else ""
+    results = json.loads(text)["benchmarks"] if text.strip() else []
+    failed = [b["name"] for b in results if b.get("error_occurred")]
+    if failed or not results:
+        raise RuntimeError(f"{binary}: {'no benchmark ran' if not results else 'failed: ' + ', '.join(failed)}")
+    return results
+
+
+def run_phases(sizes):
+    return google_benchmark("isph_bench", sizes.out / "phases.json", sizes.phases_filter, sizes)
+
+
+def run_bodies(sizes):
+    return google_benchmark("isph_bench_bodies", sizes.out / "bodies.json", sizes.bodies_filter, sizes)
+
+
+def checkpoint_cost(sizes):
+    """build/isph_bench_checkpoint's table (size, write, read, step, copy of A) at the given resolutions."""
+    out = subprocess.run([str(ROOT / "build" / "isph_bench_checkpoint")] +
+                         [str(r) for r in sizes.checkpoint_resolutions],
+                         check=True, capture_output=True, text=True).stdout
+    (sizes.out / "checkpoint.txt").write_text(out)
+    return out.splitlines()
 
 
 def bodies_table(results):
@@ -88,10 +121,10 @@ def helper_pids():
     return pids
 
 
-def short_run(resolution, steps, ranks):
+def short_run(resolution, steps, ranks, out):
     """Time per step (phase times, set-up excluded) and peak memory of a short C100 run: the run's own peak
     (from wait4) plus, with helper ranks, theirs (their VmHWM, read every 0.2 s until they end)."""
-    directory = OUT / f"scaling_r{resolution}_ranks{ranks}"
+    directory = out / f"scaling_r{resolution}_ranks{ranks}"
     cmd = [str(ISPH), "run", str(ROOT / "cases/paper/C100.toml"), "--out", str(directory),
            "--set", f"numerics.resolution={resolution}", "--set", f"numerics.max_steps={steps}",
            "--set", f"numerics.ppe_ranks={ranks}",
@@ -115,7 +148,7 @@ def short_run(resolution, steps, ranks):
             "seconds_per_step": step_seconds, "peak_bytes_per_particle": 1024.0 * peak_kib / summary["particles"]}
 
 
-def two_rank_solve(resolutions):
+def two_rank_solve(resolutions, directory):
     """hypre's set-up and solve on 1 and 2 MPI ranks (one thread each); None where MPI is not there."""
     binary = ROOT / "build" / "isph_two_rank_solve"
     if not binary.exists() or not shutil.which("mpirun"):
@@ -126,7 +159,7 @@ def two_rank_solve(resolutions):
         out = subprocess.run(["mpirun", "-np", str(ranks), str(binary)] + [str(r) for r in resolutions],
                              env=env, check=True, capture_output=True, text=True).stdout
         rows += [line for line in out.splitlines()[1:] if line.strip()]
-    (OUT / "ranks.csv").write_text("ranks,d_over_dx,amg_setup_ms,bicgstab_ms,iterations,residual,rows_to_rank1_ms\n"
+    (directory / "ranks.csv").write_text("ranks,d_over_dx,amg_setup_ms,bicgstab_ms,iterations,residual,rows_to_rank1_ms\n"
                                    + "\n".join(rows) + "\n")
     return [line.split(",") for line in rows]
 
@@ -140,15 +173,16 @@ def fit_exponent(rows):
 
 
 def main(argv):
-    quick = "--quick" in argv
-    OUT.mkdir(parents=True, exist_ok=True)
+    sizes = Sizes(argv)
+    out = sizes.out
+    out.mkdir(parents=True, exist_ok=True)
     lines = ["# isph benchmarks", ""]
     if "--bodies-only" in argv:
-        table = bodies_table(run_bodies())
-        (OUT / "bodies.md").write_text("\n".join(table) + "\n")
+        table = bodies_table(run_bodies(sizes))
+        (out / "bodies.md").write_text("\n".join(table) + "\n")
         print("\n".join(table))
         return 0
-    phases = [] if "--scaling-only" in argv else run_phases(quick)
+    phases = [] if "--scaling-only" in argv else run_phases(sizes)
     lines += ["## Phases (ms per call, real time)", "", "| benchmark | d/dx | particles | ms | extra |", "|---|---|---|---|---|"]
     for b in phases:
         name, _, arg = b["name"].partition("/d_over_dx:")
@@ -156,24 +190,26 @@ def main(argv):
         lines.append(f"| {name} | {arg.split('/')[0]} | {b.get('particles', 0):.0f} | {b['real_time']:.2f} | {extra} |")
 
     if "--scaling-only" not in argv:
-        lines += [""] + bodies_table(run_bodies())
+        lines += [""] + bodies_table(run_bodies(sizes))
+        lines += ["", "## Checkpoint cost (build/isph_bench_checkpoint; C100 after one step)", "", "```"]
+        lines += checkpoint_cost(sizes) + ["```"]
 
-    ranks = None if "--scaling-only" in argv else two_rank_solve(RESOLUTIONS[:3])
+    ranks = None if "--scaling-only" in argv else two_rank_solve(sizes.solve_resolutions, out)
     if ranks:
         lines += ["", "## hypre's own solve on MPI ranks (one thread each; cold: AMG set-up, then BiCGSTAB from zero)", "",
                   "| ranks | d/dx | AMG set-up ms | BiCGSTAB ms | iterations | residual | rows to rank 1 ms |",
                   "|---|---|---|---|---|---|---|"]
         lines += ["| " + " | ".join(r) + " |" for r in ranks]
 
-    by_ranks = {ranks: [short_run(r, 20, ranks) for r in (RESOLUTIONS[:3] if quick else RESOLUTIONS)]
+    by_ranks = {ranks: [short_run(r, sizes.scaling_steps, ranks, out) for r in sizes.scaling_resolutions]
                 for ranks in (1, 2)}
-    with open(OUT / "scaling.csv", "w") as f:
+    with open(out / "scaling.csv", "w") as f:
         f.write("ppe_ranks,resolution,particles,seconds_per_step,peak_bytes_per_particle\n")
         for rows in by_ranks.values():
             for r in rows:
                 f.write(f"{r['ranks']},{r['resolution']},{r['particles']},{r['seconds_per_step']:.5f},"
                         f"{r['peak_bytes_per_particle']:.0f}\n")
-    lines += ["", "## Scaling (C100 box, 20 steps from rest; time per step excludes set-up and output; peak memory"
+    lines += ["", f"## Scaling (C100 box, {sizes.scaling_steps} steps from rest; time per step excludes set-up and output; peak memory"
               " of the run plus its helper ranks)", "",
               "| ppe_ranks | d/dx | particles | s per step | particle-steps/s | peak bytes/particle |",
               "|---|---|---|---|---|---|"]
@@ -181,21 +217,22 @@ def main(argv):
         for r in rows:
             lines.append(f"| {r['ranks']} | {r['resolution']} | {r['particles']} | {r['seconds_per_step']:.4f} | "
                          f"{r['particles'] / r['seconds_per_step']:.3g} | {r['peak_bytes_per_particle']:.0f} |")
-    lines += [""] + [f"Fitted exponent of time per step against N, ppe_ranks = {k}: {fit_exponent(rows):.3f}"
-                     for k, rows in by_ranks.items()]
+    if len(sizes.scaling_resolutions) > 1:
+        lines += [""] + [f"Fitted exponent of time per step against N, ppe_ranks = {k}: {fit_exponent(rows):.3f}"
+                         for k, rows in by_ranks.items()]
 
-    if not quick and "--no-run" not in argv:
-        directory = OUT / "run_C100_r18"
+    if sizes.whole_run:
+        directory = out / "run_C100_r18"
         subprocess.run([str(ISPH), "run", str(ROOT / "cases/paper/C100.toml"), "--out", str(directory),
                         "--set", "output.snapshot_interval=0", "--set", "output.plots=false"], check=True)
         summary = json.loads((directory / "summary.json").read_text())
-        (OUT / "run.json").write_text(json.dumps(summary, indent=1))
+        (out / "run.json").write_text(json.dumps(summary, indent=1))
         lines += ["", "## Whole run: C100 at d/dx = 18, t = 0 to 40", "",
                   f"{summary['particles']} particles, {summary['steps']} steps, wall {summary['wall_seconds']:.1f} s, "
                   f"{summary['particle_steps_per_second']:.3g} particle-steps/s, t at y = 6 {summary['t_at_y6']:.4f}, "
                   f"u_y at y = 6 {summary['uy_at_y6']:.4f}",
                   "", "phase seconds: " + ", ".join(f"{k} {v:.1f}" for k, v in summary["phase_seconds"].items())]
-    (OUT / "table.md").write_text("\n".join(lines) + "\n")
+    (out / "table.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
     return 0
 

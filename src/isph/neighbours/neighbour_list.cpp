@@ -40,7 +40,10 @@ void NeighbourList::build(const Points& points, const Kernel& kernel, CellGrid& 
   resize_for_overwrite(gradW, total);
 
   kernel.visit([&](const auto& k) {
-    const double cutoff2 = support2;  // a local of the lambda: clang 14 cannot reach support2 from the loop
+    // Locals of the lambda, not of build(): clang 14 cannot reach build()'s locals from inside the loop.
+    const double cutoff2 = support2;
+    const auto& point_of_slot = slot_point;
+    const auto& position_of_slot = slot_position;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       // The row's neighbours first, with r_ij in gradW and |r_ij|^2 in W; then the kernel over the row, a
@@ -49,10 +52,10 @@ void NeighbourList::build(const Points& points, const Kernel& kernel, CellGrid& 
       std::int64_t at = offset[i];
       grid.for_each_run_near(xi, [&](std::int32_t first, std::int32_t last) {
         for (std::int32_t s = first; s < last; ++s) {
-          const Vec2 rij = xi - slot_position[s];
+          const Vec2 rij = xi - position_of_slot[s];
           const double r2 = norm2(rij);
           if (r2 >= cutoff2) continue;
-          index[at] = slot_point[s];
+          index[at] = point_of_slot[s];
           W[at] = r2;
           gradW[at] = rij;
           ++at;

@@ -44,6 +44,7 @@ class Simulation {
   const ParticleSet& particles() const { return state_.particles; }
   ParticleSet& particles() { return state_.particles; }
   const std::vector<RigidBody>& bodies() const { return state_.bodies; }
+  std::vector<RigidBody>& bodies() { return state_.bodies; }  // as particles(): a benchmark puts a state back
   double time() const { return state_.time; }
   std::int64_t steps() const { return state_.step; }
   const PhaseTimes& times() const { return times_; }
