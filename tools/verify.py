@@ -41,6 +41,7 @@ import tomllib
 import xml.etree.ElementTree as ET
 
 import body_references as bodies  # noqa: E402  (tools/, beside this script)
+import morison  # noqa: E402  (tools/, beside this script)
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -569,6 +570,52 @@ def check_cylinder_array(run_dir, case, resolution, plot_path=None):
     return rows, diagnostics
 
 
+OSCILLATION_VELOCITY = "-sin(2*_pi*0.2*t)"  # the case's u(t) = -U sin(2 pi f t): U = 1, f = 0.2
+OSCILLATION_FREQUENCY = 0.2
+MORISON_CYCLES = (4, 6)      # C_d and C_i are fitted over these cycles, first to last
+MORISON_TOLERANCE = 0.05     # relative error of C_d and C_i against Dütsch et al. (1998)
+PERIODIC_TOLERANCE = 0.02    # the peak force of the last cycle against the one before
+
+
+def check_oscillating_cylinder(run_dir, case, resolution, plot_path=None):
+    """Morison's C_d and C_i of the in-line force over cycles 4-6 against Dütsch et al.'s 2.09 and 1.45, and
+    the peak force of the last cycle against the one before (a periodic state)."""
+    body = key(case, "bodies")[0]
+    if body.get("velocity", [None])[0] != OSCILLATION_VELOCITY:
+        raise ValueError(f"oscillating_cylinder: the check expects velocity[0] = {OSCILLATION_VELOCITY!r}")
+    diameter = body["diameter"]
+    t, dt, fx = morison.read_force(run_dir)
+    first, last = MORISON_CYCLES
+    period = 1.0 / OSCILLATION_FREQUENCY
+    if morison.whole_cycles(t, dt, OSCILLATION_FREQUENCY) < last:
+        raise ValueError(f"oscillating_cylinder: the run ends before cycle {last}")
+    window = morison.in_cycles(t, OSCILLATION_FREQUENCY, first, last)
+    c_d, c_i = morison.fit(t[window], dt[window], fx[window], OSCILLATION_FREQUENCY, 1.0, diameter)
+    cycles = morison.fit_cycles(t, dt, fx, OSCILLATION_FREQUENCY, 1.0, diameter)
+    peak = {k: p for k, _, _, p in cycles}
+    growth = abs(peak[last] / peak[last - 1] - 1.0)
+    rows = [Row("oscillating_cylinder", f"drag coefficient C_d, Morison fit over cycles {first}-{last}", c_d,
+                morison.DUTSCH_DRAG, abs(c_d / morison.DUTSCH_DRAG - 1.0), MORISON_TOLERANCE),
+            Row("oscillating_cylinder", f"inertia coefficient C_i, Morison fit over cycles {first}-{last}", c_i,
+                morison.DUTSCH_INERTIA, abs(c_i / morison.DUTSCH_INERTIA - 1.0), MORISON_TOLERANCE),
+            Row("oscillating_cylinder", f"periodic state: peak |F| of cycle {last} against cycle {last - 1}",
+                peak[last], peak[last - 1], growth, PERIODIC_TOLERANCE, converges=False)]
+    diagnostics = [("oscillating_cylinder", "C_d, C_i and peak |F| of each cycle",
+                    "; ".join(f"{k}: {cd:.3f}, {ci:.3f}, {p:.3f}" for k, cd, ci, p in cycles))]
+    if plot_path:
+        phase = (t - (last - 1) * period) / period
+        late = phase >= 0.0
+        reference = morison.morison_force(t[late], morison.DUTSCH_DRAG, morison.DUTSCH_INERTIA,
+                                          OSCILLATION_FREQUENCY, 1.0, diameter)
+        fitted = morison.morison_force(t[late], c_d, c_i, OSCILLATION_FREQUENCY, 1.0, diameter)
+        body_plot(plot_path, f"oscillating_cylinder: cycle {last}, D/dx = {resolution}",
+                  [(phase[late], fx[late], "-", "isph fx0"),
+                   (phase[late], fitted, "C1--", f"Morison, isph's fit: C_d {c_d:.2f}, C_i {c_i:.2f}"),
+                   (phase[late], reference, "k-", "Morison, Dütsch et al. (1998): C_d 2.09, C_i 1.45")],
+                  "t / T in the cycle", "in-line force F / (rho U^2 D)")
+    return rows, diagnostics
+
+
 @dataclasses.dataclass
 class Case:
     check: object
@@ -583,6 +630,7 @@ CASES = {
     "rotating_disk": Case(check_rotating_disk, (8, 16, 32)),
     "jeffery": Case(check_jeffery, (20, 40, 60)),
     "cylinder_array": Case(check_cylinder_array, (400, 600, 800)),
+    "oscillating_cylinder": Case(check_oscillating_cylinder, (12, 16, 24)),
 }
 
 
