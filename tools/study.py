@@ -66,7 +66,7 @@ def run_one(case, run_dir, overrides, force, threads):
     if status(run_dir) in ("completed", "failed") and not force:  # a finished run, its outcome is kept
         return run_dir, f"kept ({status(run_dir)})"
     cmd = [str(ISPH), "run", str(ROOT / "cases" / "paper" / f"{case}.toml"), "--out", str(run_dir),
-           "--threads", str(threads), "--set", "output.snapshot_interval=0", "--set", "output.snapshot_at_y=6",
+           "--threads", str(threads), "--set", "output.snapshot_interval=0", "--set", "output.crossing_height=6",
            "--set", "output.plots=false",
            "--set", "numerics.ppe_ranks=1"]  # two one-thread runs side by side: no helper ranks
     for o in overrides:

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "isph/cases/case_file.hpp"
 #include "isph/core/errors.hpp"
 #include "isph/core/stop_request.hpp"
+#include "isph/output/body_means.hpp"
 #include "isph/output/output_directory.hpp"
 #include "isph/restart/resume.hpp"
 #include "isph/run/run.hpp"
@@ -29,6 +31,67 @@ std::string optional_number(const std::optional<double>& v, const char* format) 
   return v ? fmt::format(fmt::runtime(format), *v) : std::string("never");
 }
 
+std::string pair(isph::Vec2 v) { return fmt::format("[{:.5g}, {:.5g}]", v.x, v.y); }
+
+constexpr std::size_t bodies_shown = 5;  // the summary's lines cover the first few; summary.json has them all
+
+// The paper's observable (output.crossing_height), as the paper's cases have always printed it.
+void print_crossing(const isph::RunSummary& s, double height) {
+  fmt::print("  t at y = {:g}:   {}\n  u_y at y = {:g}: {}\n", height, optional_number(s.t_at_crossing, "{:.4f}"),
+             height, optional_number(s.uy_at_crossing, "{:.4f}"));
+  fmt::print("  max |x - x0| before y = 1: {:.4f}; mean driving force (1 - 1/rho) over the solid: {:.4f}\n",
+             s.max_lateral_drift, s.driving_force_mean);
+}
+
+// One body's motion at the end and over the means' window, in the units named by u.
+void print_motion(const isph::BodySummary& b, const isph::UnitNames& u, const char* indent) {
+  fmt::print("{}final centre {} {}, velocity {} {}, omega {:.5g} {}\n", indent, pair(b.final_centre), u.length,
+             pair(b.final_velocity), u.velocity, b.final_omega, u.rate);
+  if (const auto& m = b.means)
+    fmt::print("{}mean velocity {} {} (|U| = {:.5g}), omega {:.5g} {}, force {} {}, torque {:.5g} {}\n", indent,
+               pair(m->velocity), u.velocity, norm(m->velocity), m->omega, u.rate, pair(m->force), u.force,
+               m->torque, u.torque);
+}
+
+void print_body(const isph::RunSummary& s, const isph::Model& c, std::size_t k) {
+  const isph::BodySummary& b = s.bodies[k];
+  fmt::print("  body {} ({}, D = {:.5g} L):\n", k, isph::name_of(isph::shape_names, c.bodies[k].shape),
+             b.diameter);
+  print_motion(b, isph::case_unit_names(), "    ");
+  if (const auto re = b.particle_reynolds(s.reynolds))
+    fmt::print("    Re_p = |U_mean| D / nu = {:.5g}\n", *re);
+  if (const auto& p = c.physical) {
+    const isph::BodySummary q = isph::in_physical_units(b, *p);
+    const isph::UnitNames u = isph::unit_names(p->units);
+    fmt::print("    in {} units: D = {:.5g} {}\n", isph::name_of(isph::unit_system_names, p->units), q.diameter,
+               u.length);
+    print_motion(q, u, "      ");
+  }
+}
+
+void print_bodies(const isph::RunSummary& s, const isph::Model& c) {
+  if (!s.bodies.empty() && s.bodies.front().means)
+    fmt::print("  the bodies at t = {:.4g}; means over the last tenth, t >= {:.4g}:\n", s.end_time,
+               s.means_from);
+  else if (!s.bodies.empty())
+    fmt::print("  the bodies at t = {:.4g} (no means: the run ended before t = {:.4g}):\n", s.end_time,
+               s.means_from);
+  for (std::size_t k = 0; k < std::min(s.bodies.size(), bodies_shown); ++k) print_body(s, c, k);
+  if (s.bodies.size() > bodies_shown)
+    fmt::print("  ... and {} more bodies (summary.json has every body)\n", s.bodies.size() - bodies_shown);
+}
+
+void print_fluid_alone(const isph::RunSummary& s, const isph::Model& c) {
+  fmt::print("  fluid at t = {:.4g}: kinetic energy {:.5g} {}, u_max {:.5g} {}\n", s.end_time, s.kinetic_energy,
+             isph::case_unit_names().energy, s.u_max, isph::case_unit_names().velocity);
+  if (const auto& p = c.physical) {
+    const isph::UnitNames u = isph::unit_names(p->units);
+    fmt::print("    in {} units: kinetic energy {:.5g} {}, u_max {:.5g} {}\n",
+               isph::name_of(isph::unit_system_names, p->units), s.kinetic_energy * p->torque_scale(), u.energy,
+               s.u_max * p->velocity_scale(), u.velocity);
+  }
+}
+
 void print_summary(const isph::RunSummary& s, const isph::Model& c, const std::filesystem::path& dir) {
   fmt::print("case {}: {} particles ({} solid), d/dx = {:g}, {} steps to t = {:.3f}\n", s.case_name,
              s.particles, s.solid_particles, s.resolution, s.steps, s.end_time);
@@ -38,16 +101,19 @@ void print_summary(const isph::RunSummary& s, const isph::Model& c, const std::f
         "{:.6g}\n",
         c.fluid.reynolds, p->length, p->velocity_scale(), p->time_scale(), p->pressure_scale());
   if (!c.bodies.empty()) {
-    fmt::print("  t at y = 6:   {}\n  u_y at y = 6: {}\n", optional_number(s.t_at_y6, "{:.4f}"),
-               optional_number(s.uy_at_y6, "{:.4f}"));
-    fmt::print("  max |x - x0| before y = 1: {:.4f}; mean driving force (1 - 1/rho) over the solid: {:.4f}\n",
-               s.max_lateral_drift, s.driving_force_mean);
+    if (s.crossing_height)
+      print_crossing(s, *s.crossing_height);
+    else
+      fmt::print("  mean driving force (1 - 1/rho) over the first body's solid: {:.4f}\n", s.driving_force_mean);
     double body_area = 0.0;
     for (std::size_t b = 0; b < c.bodies.size(); ++b) body_area += shape_of(c.bodies[b], b).area();
     const double solid_area = static_cast<double>(s.solid_particles) / static_cast<double>(s.particles) *
                               c.domain.width * c.domain.height;  // each particle stands for box area / N
     fmt::print("  solid area (solid share of the box) {:.4f} against the bodies' {:.4f} ({:+.1f} %)\n",
                solid_area, body_area, 100.0 * (solid_area / body_area - 1.0));
+    print_bodies(s, c);
+  } else {
+    print_fluid_alone(s, c);
   }
   fmt::print("  wall time {:.1f} s, {:.3g} particle-steps/s, {:.1f} PPE iterations per step\n",
              s.wall_seconds, s.particle_steps_per_second, s.ppe_iterations_mean);

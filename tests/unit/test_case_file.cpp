@@ -461,6 +461,8 @@ TEST(CaseFilePhysical, TheCgsExampleIsThePapersC100) {
   EXPECT_NEAR(cgs.numerics.dt_max, c100.numerics.dt_max, 1e-9);
   EXPECT_NEAR(cgs.output.snapshot_interval, c100.output.snapshot_interval, 1e-8);
   EXPECT_EQ(cgs.numerics.resolution, c100.numerics.resolution);
+  ASSERT_TRUE(cgs.output.crossing_height && c100.output.crossing_height);
+  EXPECT_NEAR(*cgs.output.crossing_height, *c100.output.crossing_height, 1e-12);
   EXPECT_EQ(cgs.forcing.gravity.y, -1.0);
 }
 

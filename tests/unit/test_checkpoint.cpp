@@ -42,7 +42,7 @@ class CheckpointFile : public ::testing::Test {
     k.state = sim.state();
     k.solver = *sim.solver_memory();
     k.progress.next_snapshot = 1.25;
-    k.progress.y6.t = 0.5;
+    k.progress.crossing.t = 0.5;
     k.progress.snapshot_times = {0.0, 0.5, 1.0};
     k.progress.start_centre = {1.0, 1.5};
     k.progress.history_bytes = 1234;
@@ -99,8 +99,8 @@ TEST_F(CheckpointFile, WhatIsWrittenIsReadBackToTheBit) {
   EXPECT_EQ(r.solver.hierarchy_matrix.value, k.solver.hierarchy_matrix.value);
   EXPECT_EQ(r.solver.solves_on_hierarchy, k.solver.solves_on_hierarchy);
   EXPECT_EQ(r.progress.next_snapshot, 1.25);
-  EXPECT_EQ(r.progress.y6.t, std::optional<double>(0.5));
-  EXPECT_FALSE(r.progress.y6.v.has_value());
+  EXPECT_EQ(r.progress.crossing.t, std::optional<double>(0.5));
+  EXPECT_FALSE(r.progress.crossing.v.has_value());
   EXPECT_EQ(r.progress.snapshot_times, k.progress.snapshot_times);
   EXPECT_EQ(r.progress.history_bytes, 1234);
 }

@@ -124,8 +124,9 @@ RunSummary sample_summary() {
   s.resolution = 12;
   s.steps = 5000;
   s.end_time = 60.0;
-  s.t_at_y6 = 35.92;
-  s.uy_at_y6 = -0.3283;
+  s.crossing_height = 6.0;
+  s.t_at_crossing = 35.92;
+  s.uy_at_crossing = -0.3283;
   s.ppe_iterations_mean = 13.5;
   s.driving_force_mean = 0.0345;
   s.times.solve = 2.5;
@@ -142,7 +143,8 @@ TEST_F(OutputTest, SummaryWritesTheTableTwoNumbers) {
   EXPECT_EQ(json.substr(json.size() - 2), "}\n");
   for (const char* part :
        {R"("case":"C100")", R"("status":"completed")", R"("failure":null)", R"("particles":23040)",
-        R"("t_at_y6":35.92)", R"("uy_at_y6":-0.3283)", R"("steps":5000)", R"("bodies":[])",
+        R"("crossing_height":6)", R"("t_at_crossing":35.92)", R"("t_at_y6":35.92)", R"("uy_at_y6":-0.3283)",
+        R"("steps":5000)", R"("bodies":[])",
         R"("phase_seconds":{"neighbours":0,"operators":0,"assembly":0,"solve":2.5,"output":0})"}) {
     EXPECT_NE(json.find(part), std::string::npos) << part << " not in " << json;
   }
@@ -151,8 +153,8 @@ TEST_F(OutputTest, SummaryWritesTheTableTwoNumbers) {
 TEST_F(OutputTest, SummaryWritesNullForMissingAndNonFiniteNumbers) {
   RunSummary s = sample_summary();
   s.status = "failed";
-  s.t_at_y6.reset();
-  s.uy_at_y6.reset();
+  s.t_at_crossing.reset();
+  s.uy_at_crossing.reset();
   s.driving_force_mean = std::numeric_limits<double>::quiet_NaN();
   s.wall_seconds = std::numeric_limits<double>::infinity();
   const std::string json = summary_json(s);
@@ -162,6 +164,22 @@ TEST_F(OutputTest, SummaryWritesNullForMissingAndNonFiniteNumbers) {
   }
   EXPECT_EQ(json.find("nan"), std::string::npos);
   EXPECT_EQ(json.find("inf"), std::string::npos);
+}
+
+// The Table-2 keys are the paper's: a crossing of another height is t_at_crossing only, and a case without a
+// crossing height has neither.
+TEST_F(OutputTest, SummaryHasTheTableTwoKeysOnlyForTheCrossingOfSix) {
+  RunSummary s = sample_summary();
+  s.crossing_height = 3.0;
+  std::string json = summary_json(s);
+  for (const char* part : {R"("crossing_height":3)", R"("t_at_crossing":35.92)", R"("t_at_y6":null)",
+                           R"("uy_at_y6":null)"})
+    EXPECT_NE(json.find(part), std::string::npos) << part << " not in " << json;
+  s.crossing_height.reset();
+  s.t_at_crossing.reset();
+  json = summary_json(s);
+  EXPECT_NE(json.find(R"("crossing_height":null)"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"("t_at_y6":null)"), std::string::npos) << json;
 }
 
 TEST_F(OutputTest, SummaryEscapesTheFailureMessage) {

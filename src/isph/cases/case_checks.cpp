@@ -229,6 +229,16 @@ void check_initial_flow(const Model& c, const Origins& origins) {
   }
 }
 
+// The paper's crossing is a height inside the box: below 0 or above the top no body can cross it.
+void check_output(const Model& c, const Origins& origins) {
+  const auto& h = c.output.crossing_height;
+  if (h && (*h < 0.0 || *h > c.domain.height))
+    fail(origins, "output.crossing_height",
+         fmt::format("output.crossing_height = {} is out of range: it must be a height in the box, in [0, {}] "
+                     "(domain.height)",
+                     *h, c.domain.height));
+}
+
 }  // namespace
 
 void check_model(const Model& c, const Origins& origins) {
@@ -237,6 +247,7 @@ void check_model(const Model& c, const Origins& origins) {
   check_bodies(c, origins);
   check_contact(c, origins);
   check_initial_flow(c, origins);
+  check_output(c, origins);
 }
 
 }  // namespace isph

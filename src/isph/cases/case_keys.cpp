@@ -62,6 +62,9 @@ constexpr std::string_view section_name() {
 }
 
 void scale_by(double& v, double factor) { v *= factor; }
+void scale_by(std::optional<double>& v, double factor) {
+  if (v) *v *= factor;
+}
 void scale_by(Vec2& v, double factor) { v *= factor; }
 void scale_by(std::vector<Vec2>& points, double factor) {
   for (Vec2& p : points) p *= factor;
@@ -90,7 +93,8 @@ KeySpec key(std::string_view name, T S::*field, std::string_view units, std::opt
   if constexpr (std::is_same_v<T, double> || std::is_same_v<T, int>)
     spec.number = [field](const Model& c, std::size_t body) { return double(part<S>(c, body).*field); };
   spec.dimension = dimension;
-  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, Vec2> || std::is_same_v<T, std::vector<Vec2>>)
+  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::optional<double>> ||
+                std::is_same_v<T, Vec2> || std::is_same_v<T, std::vector<Vec2>>)
     if (dimension != Dimension::none)
       spec.rescale = [field](Model& c, std::size_t body, double factor) {
         scale_by(part<S>(c, body).*field, factor);
@@ -186,6 +190,8 @@ std::vector<KeySpec> make_keys() {
       key("viscosity", &P::viscosity, "any", positive, "fluid dynamic viscosity mu_f"),
       key("gravity", &P::gravity, "any", non_negative, "|g|: U = sqrt(g L); 0: U is `velocity`"),
       key("velocity", &P::velocity, "any", non_negative, "reference velocity U when gravity = 0"),
+      choice("units", &P::units, unit_system_names,
+             "the name of the unit system [physical] is written in, for the summary's and the plots' labels"),
       key("gravity", &Forcing::gravity, "g", std::nullopt,
           "gravity; the buoyancy (1 - 1/rho) g drives the bodies (notes §3); [0, 0]: none"),
       key("body_force", &Forcing::body_force, "rho_f U^2 / L", std::nullopt,
@@ -295,9 +301,10 @@ std::vector<KeySpec> make_keys() {
           "available when it starts"),
       key("snapshot_interval", &O::snapshot_interval, time, non_negative,
           "time between VTK snapshots; 0: none", Dimension::time),
-      key("snapshot_at_y", &O::snapshot_at_y, "L", std::nullopt,
-          "write one more snapshot when the first body's centre first reaches this height (Fig. 3-4); < 0: "
-          "none",
+      key("crossing_height", &O::crossing_height, "L", std::nullopt,
+          "the paper's observable: t and u_y where the first body's centre first crosses this height "
+          "(Table 2; the paper's cases set 6), its drift before y = 1, and one more snapshot there (Fig. "
+          "3-4); in [0, domain.height]; unset: none",
           Dimension::length),
       key("plots", &O::plots, "", std::nullopt, "draw the plots at the end of the run"),
       key("history_bodies", &O::history_bodies, "", at_least(0),

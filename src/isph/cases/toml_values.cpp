@@ -45,6 +45,10 @@ void read_into(double& out, const toml::node& node, const std::string& key) {
   if (!std::isfinite(out)) throw InputError(fmt::format("{} must be a finite number", key));
 }
 
+void read_into(std::optional<double>& out, const toml::node& node, const std::string& key) {
+  read_into(out.emplace(), node, key);
+}
+
 void read_into(int& out, const toml::node& node, const std::string& key) {
   if (!node.is_integer()) wrong_type(node, key, "an integer");
   const std::int64_t value = node.as_integer()->get();
@@ -92,6 +96,7 @@ void read_into(std::array<std::string, 2>& out, const toml::node& node, const st
 }
 
 std::string show(double v) { return fmt::format("{}", v); }
+std::string show(const std::optional<double>& v) { return v ? show(*v) : "none"; }
 std::string show(int v) { return fmt::format("{}", v); }
 std::string show(bool v) { return v ? "true" : "false"; }
 std::string show(Vec2 v) { return fmt::format("[{}, {}]", v.x, v.y); }

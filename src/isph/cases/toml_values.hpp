@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -30,6 +31,7 @@ std::string located(const Origins& origins, const std::string& key, std::string_
 
 // Each throws InputError naming `key` when the node is not of the field's type.
 void read_into(double& out, const toml::node& node, const std::string& key);
+void read_into(std::optional<double>& out, const toml::node& node, const std::string& key);  // a number
 void read_into(int& out, const toml::node& node, const std::string& key);
 void read_into(bool& out, const toml::node& node, const std::string& key);
 void read_into(Vec2& out, const toml::node& node, const std::string& key);
@@ -39,6 +41,7 @@ void read_into(std::array<std::string, 2>& out, const toml::node& node, const st
 std::string read_string(const toml::node& node, const std::string& key);
 
 std::string show(double v);
+std::string show(const std::optional<double>& v);  // "none" when unset
 std::string show(int v);
 std::string show(bool v);
 std::string show(Vec2 v);
@@ -49,7 +52,7 @@ std::string show(const std::array<std::string, 2>& v);
 // What a value of type T must be, in the words of --help.
 template <class T>
 std::string type_of() {
-  if constexpr (std::is_same_v<T, double>) return "number";
+  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::optional<double>>) return "number";
   if constexpr (std::is_same_v<T, int>) return "integer";
   if constexpr (std::is_same_v<T, bool>) return "boolean";
   if constexpr (std::is_same_v<T, Vec2>) return "[x, y]";

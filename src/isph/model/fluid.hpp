@@ -4,6 +4,9 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <string_view>
+
+#include "isph/core/variants.hpp"
 
 namespace isph {
 
@@ -17,6 +20,39 @@ struct InitialFlow {
   bool at_rest() const { return velocity[0].empty() && velocity[1].empty(); }
 };
 
+// The names of the units a case in physical units is written in, for the summary and the plots; isph
+// converts nothing by them (the numbers of [physical] are in whatever system they are).
+enum class UnitSystem { unnamed, si, cgs };
+
+inline constexpr std::array<Named<UnitSystem>, 3> unit_system_names{{
+    {"unnamed", UnitSystem::unnamed, "the units are not named (labels say \"length\", \"time\", ...)"},
+    {"SI", UnitSystem::si, "metre, kilogram, second"},
+    {"cgs", UnitSystem::cgs, "centimetre, gram, second"},
+}};
+
+// The name of each unit an output has, in a unit system. In 2D a force, a torque and an energy are per unit
+// depth (N/m, N m/m, J/m).
+struct UnitNames {
+  std::string_view length, time, velocity, rate, force, torque, energy, pressure;
+};
+
+inline UnitNames unit_names(UnitSystem s) {
+  switch (s) {
+    case UnitSystem::si:
+      return {"m", "s", "m/s", "1/s", "N/m", "N", "J/m", "Pa"};
+    case UnitSystem::cgs:
+      return {"cm", "s", "cm/s", "1/s", "dyn/cm", "dyn", "erg/cm", "Ba"};
+    case UnitSystem::unnamed:
+      break;
+  }
+  return {"length", "time", "length/time", "1/time", "force/length", "force", "energy/length", "pressure"};
+}
+
+// The units of a case's own scales (docs/case-file.md, "Units"), in the same words.
+inline UnitNames case_unit_names() {
+  return {"L", "L/U", "U", "U/L", "rho_f U^2 L", "rho_f U^2 L^2", "rho_f U^2 L^2", "rho_f U^2"};
+}
+
 // A case written in the physical units of its source ([physical]): the reference length, the fluid's density
 // and dynamic viscosity, and gravity or a reference velocity, in any consistent unit system. Re and the
 // scales that convert every output back follow from them (docs/case-file.md).
@@ -26,9 +62,14 @@ struct PhysicalScales {
   double viscosity = 1.0;  // mu_f (dynamic)
   double gravity = 0.0;    // |g|; 0: the velocity scale is `velocity`
   double velocity = 0.0;   // U, used when gravity is 0
+  UnitSystem units = UnitSystem::unnamed;
   double velocity_scale() const { return gravity > 0.0 ? std::sqrt(gravity * length) : velocity; }
   double time_scale() const { return length / velocity_scale(); }
+  double rate_scale() const { return velocity_scale() / length; }  // omega: U / L
   double pressure_scale() const { return density * velocity_scale() * velocity_scale(); }  // rho_f U^2
+  // Per unit depth: a force rho_f U^2 L, a torque or an energy rho_f U^2 L^2.
+  double force_scale() const { return pressure_scale() * length; }
+  double torque_scale() const { return force_scale() * length; }
   double reynolds() const { return density * velocity_scale() * length / viscosity; }
 };
 

@@ -33,6 +33,8 @@ std::vector<BodySummary> BodyMeans::summary() const {
   for (std::size_t k = 0; k < out.size(); ++k) {
     out[k].final_centre = last_[k].centre;
     out[k].final_theta = last_[k].theta;
+    out[k].final_velocity = last_[k].velocity;
+    out[k].final_omega = last_[k].omega;
     if (weight_ > 0.0) {
       const BodyMotionMeans& s = sums_[k];
       const double w = 1.0 / weight_;
@@ -66,6 +68,19 @@ BodyMeans BodyMeans::restored(const std::vector<double>& v) {
     m.last_[k] = BodyState{{x[6], x[7]}, {x[8], x[9]}, x[10], x[11]};
   }
   return m;
+}
+
+BodySummary in_physical_units(const BodySummary& b, const PhysicalScales& s) {
+  const double L = s.length, U = s.velocity_scale(), rate = s.rate_scale();
+  BodySummary p = b;
+  if (b.means) p.means = BodyMotionMeans{s.force_scale() * b.means->force, s.torque_scale() * b.means->torque,
+                                         U * b.means->velocity, rate * b.means->omega};
+  p.final_centre = L * b.final_centre;
+  p.final_velocity = U * b.final_velocity;
+  p.final_omega = rate * b.final_omega;
+  p.body_force = s.force_scale() * b.body_force;
+  p.diameter = L * b.diameter;
+  return p;
 }
 
 }  // namespace isph

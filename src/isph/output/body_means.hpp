@@ -44,4 +44,8 @@ class BodyMeans {
   std::vector<BodyState> last_;
 };
 
+// The same summary in the physical units of the case ([physical]): lengths x L, velocities x U, spins x U/L,
+// forces x rho_f U^2 L and torques x rho_f U^2 L^2 (per unit depth); angles as they are.
+BodySummary in_physical_units(const BodySummary& b, const PhysicalScales& s);
+
 }  // namespace isph

@@ -42,14 +42,24 @@ struct BodyMotionMeans {
   double omega = 0.0;
 };
 
-// What the summary says of one body: its means over the window (none when no step ended in it) and where it
-// ended.
+// What the summary says of one body: its means over the window (none when no step ended in it), where it
+// ended and how it moved then, and its size.
 struct BodySummary {
   std::optional<BodyMotionMeans> means;
   Vec2 final_centre;
   double final_theta = 0.0;
+  Vec2 final_velocity;
+  double final_omega = 0.0;
   Vec2
       body_force;  // sum m_j f_j over its particles at the end: the weight less buoyancy the fluid must carry
+  double diameter = 0.0;  // D: the diameter of the disk of equal area (shapes/shape.hpp equivalent_diameter)
+
+  // The particle Reynolds number of the mean velocity, Re_p = |U_mean| D / nu with nu = 1 / Re in the case's
+  // units (the same number in any units); none without means.
+  std::optional<double> particle_reynolds(double reynolds) const {
+    if (!means) return std::nullopt;
+    return norm(means->velocity) * diameter * reynolds;
+  }
 };
 
 struct RunSummary {
@@ -65,14 +75,20 @@ struct RunSummary {
   std::optional<PhysicalScales> physical;  // the scales of a case written in physical units: x L, u U, t L/U
   std::int64_t steps = 0;
   double end_time = 0.0;          // simulated time reached
-  std::optional<double> t_at_y6;  // first body's first crossing of y = 6
-  std::optional<double> uy_at_y6;
+  // The paper's observable (model/output.hpp crossing_height): the first body's first crossing of that
+  // height, t and u_y there; none without a crossing height or before the crossing.
+  std::optional<double> crossing_height;
+  std::optional<double> t_at_crossing;
+  std::optional<double> uy_at_crossing;
   double max_lateral_drift = 0.0;  // max |x - x0| of the first body before it reaches y = 1
   double wall_seconds = 0.0;
   double particle_steps_per_second = 0.0;
   double ppe_iterations_mean = 0.0;
   double driving_force_mean = 0.0;  // mean of (1 - 1/rho) over the first body's solid particles (notes §6)
   std::vector<BodySummary> bodies;  // one per body, in the case's order
+  double means_from = 0.0;          // the start of the bodies' means' window (output/body_means.hpp)
+  double kinetic_energy = 0.0;      // of the last step (StepRecord), for a fluid alone
+  double u_max = 0.0;
   PhaseTimes times;
 };
 

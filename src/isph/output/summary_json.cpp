@@ -24,35 +24,57 @@ std::string json_phase_seconds(const PhaseTimes& t) {
                      json_number(t.solve), json_number(t.output));
 }
 
+// The names of the units of each scale (model/fluid.hpp unit_names).
+std::string json_units(UnitSystem system) {
+  const UnitNames u = unit_names(system);
+  return fmt::format(
+      R"({{"system":{},"length":{},"time":{},"velocity":{},"rate":{},"force":{},"torque":{},"energy":{},)"
+      R"("pressure":{}}})",
+      json_string(name_of(unit_system_names, system)), json_string(u.length), json_string(u.time),
+      json_string(u.velocity), json_string(u.rate), json_string(u.force), json_string(u.torque),
+      json_string(u.energy), json_string(u.pressure));
+}
+
 // The scales that convert the outputs back to the physical units of the case ([physical]), or null.
 std::string json_scales(const std::optional<PhysicalScales>& s) {
   if (!s) return "null";
-  return fmt::format(R"({{"length":{},"velocity":{},"time":{},"density":{},"viscosity":{},"pressure":{}}})",
-                     json_number(s->length), json_number(s->velocity_scale()), json_number(s->time_scale()),
-                     json_number(s->density), json_number(s->viscosity), json_number(s->pressure_scale()));
+  return fmt::format(
+      R"({{"length":{},"velocity":{},"time":{},"density":{},"viscosity":{},"pressure":{},"rate":{},)"
+      R"("force":{},"torque":{},"energy":{},"units":{}}})",
+      json_number(s->length), json_number(s->velocity_scale()), json_number(s->time_scale()),
+      json_number(s->density), json_number(s->viscosity), json_number(s->pressure_scale()),
+      json_number(s->rate_scale()), json_number(s->force_scale()), json_number(s->torque_scale()),
+      json_number(s->torque_scale()), json_units(s->units));
 }
 
 std::string json_pair(Vec2 v) { return fmt::format("[{},{}]", json_number(v.x), json_number(v.y)); }
 
-// One body's entry of "bodies": the means over the summary's window (null when no step fell in it) and its
-// final centre and angle.
-std::string json_body(std::size_t index, const BodySummary& b) {
+// One body's entry of "bodies": the means over the summary's window (null when no step fell in it), its
+// final centre, angle and motion, its size and its particle Reynolds number.
+std::string json_body(std::size_t index, const BodySummary& b, double reynolds) {
   const auto& m = b.means;
   return fmt::format(
       R"({{"index":{},"mean_force":{},"mean_torque":{},"mean_velocity":{},"mean_omega":{},"final_centre":{},)"
-      R"("final_theta":{},"body_force":{}}})",
+      R"("final_theta":{},"final_velocity":{},"final_omega":{},"body_force":{},"diameter":{},)"
+      R"("particle_reynolds":{}}})",
       index, m ? json_pair(m->force) : "null", m ? json_number(m->torque) : "null",
       m ? json_pair(m->velocity) : "null", m ? json_number(m->omega) : "null", json_pair(b.final_centre),
-      json_number(b.final_theta), json_pair(b.body_force));
+      json_number(b.final_theta), json_pair(b.final_velocity), json_number(b.final_omega),
+      json_pair(b.body_force), json_number(b.diameter), json_number(b.particle_reynolds(reynolds)));
 }
 
-std::string json_bodies(const std::vector<BodySummary>& bodies) {
+std::string json_bodies(const std::vector<BodySummary>& bodies, double reynolds) {
   std::string out = "[";
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     if (k > 0) out += ',';
-    out += json_body(k, bodies[k]);
+    out += json_body(k, bodies[k], reynolds);
   }
   return out + "]";
+}
+
+// The paper's t and u_y at y = 6 (Table 2) are the crossing's where the case's crossing height is 6.
+std::optional<double> at_y6(const RunSummary& s, const std::optional<double>& v) {
+  return s.crossing_height == 6.0 ? v : std::nullopt;
 }
 
 }  // namespace
@@ -111,14 +133,19 @@ std::string summary_json(const RunSummary& s) {
   key("scales", json_scales(s.physical));
   key("steps", fmt::format("{}", s.steps));
   key("end_time", json_number(s.end_time));
-  key("t_at_y6", json_number(s.t_at_y6));
-  key("uy_at_y6", json_number(s.uy_at_y6));
+  key("crossing_height", json_number(s.crossing_height));
+  key("t_at_crossing", json_number(s.t_at_crossing));
+  key("uy_at_crossing", json_number(s.uy_at_crossing));
+  key("t_at_y6", json_number(at_y6(s, s.t_at_crossing)));
+  key("uy_at_y6", json_number(at_y6(s, s.uy_at_crossing)));
   key("max_lateral_drift", json_number(s.max_lateral_drift));
   key("wall_seconds", json_number(s.wall_seconds));
   key("particle_steps_per_second", json_number(s.particle_steps_per_second));
   key("ppe_iterations_mean", json_number(s.ppe_iterations_mean));
   key("driving_force_mean", json_number(s.driving_force_mean));
-  key("bodies", json_bodies(s.bodies));
+  key("bodies", json_bodies(s.bodies, s.reynolds));
+  key("kinetic_energy", json_number(s.kinetic_energy));
+  key("u_max", json_number(s.u_max));
   key("phase_seconds", json_phase_seconds(s.times));
   return out + "}\n";
 }

@@ -13,7 +13,8 @@
 
 namespace isph {
 
-// Tracks the first crossing of a height by body 0, interpolating linearly between steps (notes §6).
+// Tracks the first crossing of a height by body 0 (output.crossing_height), interpolating linearly between
+// steps (notes §6).
 struct CrossingTracker {
   double height = 6.0;
   bool have_previous = false;
@@ -42,7 +43,8 @@ struct RunProgress {
   bool lateral_open = true;
   double max_lateral_drift = 0.0;
   Vec2 start_centre;
-  CrossingTracker y6;
+  CrossingTracker crossing;  // observed only where the case sets output.crossing_height
+  double kinetic_energy = 0.0, u_max = 0.0;  // of the last step
   std::vector<double> body_means;  // BodyMeans::saved()
   double wall_seconds = 0.0;       // of the run's earlier legs, before the last resume
   PhaseTimes times;                // the same, by phase
@@ -62,13 +64,16 @@ struct RunProgress {
     f("lateral_open", lateral_open);
     f("max_lateral_drift", max_lateral_drift);
     f("start_centre", start_centre);
-    f("y6_height", y6.height);
-    f("y6_have_previous", y6.have_previous);
-    f("y6_t0", y6.t0);
-    f("y6_y0", y6.y0);
-    f("y6_v0", y6.v0);
-    f("y6_t", y6.t);
-    f("y6_v", y6.v);
+    // The crossing keeps the names it had when it was the paper's y = 6.
+    f("y6_height", crossing.height);
+    f("y6_have_previous", crossing.have_previous);
+    f("y6_t0", crossing.t0);
+    f("y6_y0", crossing.y0);
+    f("y6_v0", crossing.v0);
+    f("y6_t", crossing.t);
+    f("y6_v", crossing.v);
+    f("kinetic_energy", kinetic_energy);
+    f("u_max", u_max);
     f("body_means", body_means);
     f("wall_seconds", wall_seconds);
     f("times_neighbours", times.neighbours);

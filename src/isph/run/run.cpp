@@ -105,7 +105,7 @@ class RunLoop {
     history_.emplace(options_.directory / "history.csv", c_.bodies.size(),
                      static_cast<std::size_t>(c_.output.history_bodies), at(progress_.history_bytes));
     if (!c_.bodies.empty()) bodies_csv_.emplace(options_.directory / "bodies.csv", at(progress_.bodies_bytes));
-    if (c_.output.snapshot_interval > 0.0 || c_.output.snapshot_at_y >= 0.0) {
+    if (c_.output.snapshot_interval > 0.0 || c_.output.crossing_height) {
       snapshots_.emplace(options_.directory);
       if (!c_.bodies.empty()) outlines_.emplace(options_.directory);
       if (resumed) {
@@ -130,7 +130,10 @@ class RunLoop {
       body_means_.emplace(window_start, std::move(initial));
       if (!sim_->bodies().empty()) {
         progress_.start_centre = sim_->bodies()[0].state.centre;
-        progress_.y6.observe(0.0, progress_.start_centre.y, 0.0);
+        if (c_.output.crossing_height) {
+          progress_.crossing.height = *c_.output.crossing_height;
+          progress_.crossing.observe(0.0, progress_.start_centre.y, 0.0);
+        }
       }
       progress_.next_checkpoint = checkpoint_interval();
     }
@@ -192,16 +195,18 @@ class RunLoop {
     }
     body_means_->add(r);
     progress_.ppe_iterations += r.ppe_iterations;
+    progress_.kinetic_energy = r.kinetic_energy;
+    progress_.u_max = r.u_max;
     if (!r.bodies.empty()) {
       const BodyState& b = r.bodies[0];
-      progress_.y6.observe(r.t, b.centre.y, b.velocity.y);
+      if (c_.output.crossing_height) progress_.crossing.observe(r.t, b.centre.y, b.velocity.y);
       if (b.centre.y <= 1.0) progress_.lateral_open = false;
       if (progress_.lateral_open)
         progress_.max_lateral_drift = std::max(progress_.max_lateral_drift,
                                                std::abs(c_.domain.separation(b.centre, progress_.start_centre).x));
       progress_.driving += sim_->driving_force(0);
-      if (snapshots_ && c_.output.snapshot_at_y >= 0.0 && !progress_.height_snapshot_done &&
-          b.centre.y <= c_.output.snapshot_at_y) {
+      if (snapshots_ && c_.output.crossing_height && !progress_.height_snapshot_done &&
+          b.centre.y <= *c_.output.crossing_height) {
         write_snapshot();
         progress_.height_snapshot_done = true;
       }
@@ -262,8 +267,11 @@ class RunLoop {
     summary_.status = status;
     summary_.steps = sim_->steps();
     summary_.end_time = sim_->time();
-    summary_.t_at_y6 = progress_.y6.t;
-    summary_.uy_at_y6 = progress_.y6.v;
+    summary_.crossing_height = c_.output.crossing_height;
+    summary_.t_at_crossing = progress_.crossing.t;
+    summary_.uy_at_crossing = progress_.crossing.v;
+    summary_.kinetic_energy = progress_.kinetic_energy;
+    summary_.u_max = progress_.u_max;
     summary_.max_lateral_drift = progress_.max_lateral_drift;
     summary_.wall_seconds = progress_.wall_seconds + seconds_since(start_);
     summary_.particle_steps_per_second =
@@ -274,8 +282,11 @@ class RunLoop {
     summary_.ppe_iterations_mean = summary_.steps > 0 ? progress_.ppe_iterations / steps : 0.0;
     summary_.driving_force_mean = summary_.steps > 0 ? progress_.driving / steps : 0.0;
     summary_.bodies = body_means_->summary();
-    for (std::size_t b = 0; b < summary_.bodies.size(); ++b)
+    summary_.means_from = body_means_->window_start();
+    for (std::size_t b = 0; b < summary_.bodies.size(); ++b) {
       summary_.bodies[b].body_force = sim_->body_force_load(b).force;
+      summary_.bodies[b].diameter = shape_of(c_.bodies[b], b).equivalent_diameter();
+    }
     summary_.times = progress_.times + sim_->times();
     summary_.times.output += output_time_.output;
     write_summary_json(options_.directory / "summary.json", summary_);

@@ -188,6 +188,11 @@ double Shape::area() const {
   return 0.0;
 }
 
+double Shape::equivalent_diameter() const {
+  if (kind_ == ShapeKind::disk) return 2.0 * semi_axes_.x;  // exactly the diameter it was given
+  return std::sqrt(4.0 * area() / pi);
+}
+
 double Shape::second_moment() const {
   const double a = semi_axes_.x, b = semi_axes_.y, r = corner_radius_;
   switch (kind_) {

@@ -34,6 +34,9 @@ class Shape {
   };
   Closest closest(Vec2 p) const;
   double area() const;
+  // The size of the body in its particle Reynolds number: the diameter of the disk of equal area (a disk's
+  // own diameter).
+  double equivalent_diameter() const;
   // The centroid in the frame the vertices were given in (zero for every kind but a polygon).
   Vec2 centroid_offset() const { return centroid_offset_; }
   // Polar second moment of area about the centroid, J = integral of |r|^2 dA.
