@@ -1,10 +1,15 @@
 #!/usr/bin/python3
-"""Plots of one isph run: Figure 2 (y(t), u_y(t)) and Figure 4 left (u_y against y) of the paper.
+"""Plots of one isph run: each body's path, velocity and spin against t (any case), and for the paper's cases
+Figure 2 (y(t), u_y(t)) and Figure 4 left (u_y against y) of the paper.
 
 usage: plot_run.py RUN_DIR [--paper T,UY]
 
-Reads RUN_DIR/history.csv and RUN_DIR/summary.json (optional) and writes
-RUN_DIR/plots/position_velocity.png and RUN_DIR/plots/velocity_vs_height.png.
+Reads RUN_DIR/history.csv and RUN_DIR/summary.json (optional) and writes to RUN_DIR/plots/: motion.png (each
+body's path x-y, u_x and u_y against t, omega against t; the first few bodies where there are many), or for a
+fluid alone flow.png (kinetic energy and u_max against t), in the physical units of the case where it has
+[physical] (the scales summary.json records), in case units otherwise; where the case sets
+output.crossing_height (the paper's cases), also position_velocity.png and velocity_vs_height.png, in case
+units as in the paper. labels.json beside them lists each figure's panels: [title, x label, y label].
 --paper T,UY marks the paper's Table-2 point (t and u_y at y = 6) for comparison.
 """
 import argparse
@@ -19,9 +24,13 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from physical_units import factor, label, scales_of  # noqa: E402
+
 Y_MARK = 6.0  # Table 2 reports t and u_y where the disk centre first crosses y = 6
 FIGSIZE = (8, 3.5)
 DPI = 100
+BODIES_SHOWN = 5  # motion.png draws the first few bodies; summary.json and bodies.csv have them all
 
 
 def read_history(path):
@@ -70,6 +79,12 @@ def title(summary):
     return f"{name} ({status})" if status and status != "completed" else name
 
 
+def crossing_height(summary):
+    """The case's output.crossing_height (the paper's observable), or None; a summary from before the key
+    existed is the paper's y = 6."""
+    return summary.get("crossing_height", Y_MARK if "t_at_y6" in summary else None)
+
+
 def mark_time_panels(ax_y, ax_u, summary, paper):
     """The y = 6 crossing (dashed) and the paper's point on the y(t) and u_y(t) panels."""
     t6, uy6 = summary.get("t_at_y6"), summary.get("uy_at_y6")
@@ -92,7 +107,7 @@ def plot_position_velocity(columns, bodies, summary, paper, path):
     mark_time_panels(ax_y, ax_u, summary, paper)
     ax_y.set(xlabel="t", ylabel="y", title="centre height")
     ax_u.set(xlabel="t", ylabel="$u_y$", title="vertical velocity")
-    finish(fig, (ax_y, ax_u), title(summary), path)
+    return finish(fig, (ax_y, ax_u), title(summary), path)
 
 
 def plot_velocity_vs_height(columns, bodies, summary, paper, path):
@@ -107,10 +122,56 @@ def plot_velocity_vs_height(columns, bodies, summary, paper, path):
         ax_h.plot([Y_MARK], [paper[1]], "kx", ms=7, label=f"paper: u_y = {paper[1]:g}")
     ax_h.set_xlim(16, 0)  # the disk falls from y = 16 towards the bottom: read left to right
     ax_h.set(xlabel="y", ylabel="$u_y$", title="vertical velocity against height")
-    finish(fig, (ax_h,), title(summary), path)
+    return finish(fig, (ax_h,), title(summary), path)
+
+
+def scaled(columns, name, scales, dim):
+    return [v * factor(scales, dim) for v in columns[name]]
+
+
+def plot_motion(columns, bodies, summary, path):
+    """Each body's path, velocity components and spin against t, in the case's physical units if it has them."""
+    scales = scales_of(summary)
+    fig, (ax_p, ax_u, ax_w) = plt.subplots(1, 3, figsize=(12, 3.8), dpi=DPI)
+    t = scaled(columns, "t", scales, "time")
+    shown = min(bodies, BODIES_SHOWN)
+    for k in range(shown):
+        x, y = scaled(columns, f"x{k}", scales, "length"), scaled(columns, f"y{k}", scales, "length")
+        line, = ax_p.plot(x, y, lw=1.2, label=f"body {k}" if shown > 1 else None)
+        ax_p.plot([x[0]], [y[0]], "o", ms=3, color=line.get_color())
+        ax_u.plot(t, scaled(columns, f"u{k}", scales, "velocity"), lw=1.0, ls="--", color=line.get_color(),
+                  label=f"$u_x$ {k}" if shown > 1 else "$u_x$")
+        ax_u.plot(t, scaled(columns, f"v{k}", scales, "velocity"), lw=1.2, color=line.get_color(),
+                  label=f"$u_y$ {k}" if shown > 1 else "$u_y$")
+        ax_w.plot(t, scaled(columns, f"omega{k}", scales, "rate"), lw=1.2, color=line.get_color())
+    ax_p.set_aspect("equal", adjustable="datalim")
+    ax_p.set(xlabel=label("x", scales, "length"), ylabel=label("y", scales, "length"), title="path (o: start)")
+    ax_u.set(xlabel=label("t", scales, "time"), ylabel=label("velocity", scales, "velocity"),
+             title="velocity of the centre")
+    ax_w.set(xlabel=label("t", scales, "time"), ylabel=label("$\\omega$", scales, "rate"), title="angular velocity")
+    total = len(summary.get("bodies") or []) or bodies
+    note = f" (bodies 0-{shown - 1} of {total})" if total > shown else ""
+    units = f", {scales['units']['system']} units" if scales else ", case units"
+    return finish(fig, (ax_p, ax_u, ax_w), title(summary) + note + units, path)
+
+
+def plot_flow(columns, summary, path):
+    """A fluid alone: its kinetic energy and largest speed against t."""
+    scales = scales_of(summary)
+    fig, (ax_e, ax_u) = plt.subplots(1, 2, figsize=FIGSIZE, dpi=DPI)
+    t = scaled(columns, "t", scales, "time")
+    ax_e.plot(t, scaled(columns, "kinetic_energy", scales, "energy"), lw=1.2)
+    ax_u.plot(t, scaled(columns, "u_max", scales, "velocity"), lw=1.2)
+    ax_e.set(xlabel=label("t", scales, "time"), ylabel=label("kinetic energy", scales, "energy"),
+             title="kinetic energy")
+    ax_u.set(xlabel=label("t", scales, "time"), ylabel=label("$u_{max}$", scales, "velocity"),
+             title="largest speed")
+    return finish(fig, (ax_e, ax_u), title(summary), path)
 
 
 def finish(fig, axes, suptitle, path):
+    """Saves the figure; returns its panels' [title, x label, y label] for labels.json."""
+    labels = [[ax.get_title(), ax.get_xlabel(), ax.get_ylabel()] for ax in axes]
     for ax in axes:
         ax.grid(True, lw=0.4, alpha=0.5)
         if ax.get_legend_handles_labels()[0]:
@@ -119,6 +180,7 @@ def finish(fig, axes, suptitle, path):
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
+    return labels
 
 
 def main(argv):
@@ -137,9 +199,21 @@ def main(argv):
     summary = read_summary(args.run_dir / "summary.json")
     plots = args.run_dir / "plots"
     plots.mkdir(parents=True, exist_ok=True)
-    plot_position_velocity(columns, bodies, summary, args.paper, plots / "position_velocity.png")
-    plot_velocity_vs_height(columns, bodies, summary, args.paper, plots / "velocity_vs_height.png")
-    print(f"wrote {plots / 'position_velocity.png'} and {plots / 'velocity_vs_height.png'}")
+    labels = {}
+    if bodies > 0:
+        labels["motion.png"] = plot_motion(columns, bodies, summary, plots / "motion.png")
+    elif "kinetic_energy" in columns:
+        labels["flow.png"] = plot_flow(columns, summary, plots / "flow.png")
+    if bodies > 0 and crossing_height(summary) is not None:
+        labels["position_velocity.png"] = plot_position_velocity(columns, bodies, summary, args.paper,
+                                                                 plots / "position_velocity.png")
+        labels["velocity_vs_height.png"] = plot_velocity_vs_height(columns, bodies, summary, args.paper,
+                                                                   plots / "velocity_vs_height.png")
+    (plots / "labels.json").write_text(json.dumps(labels, indent=1) + "\n")
+    paper = [str(plots / name) for name in ("position_velocity.png", "velocity_vs_height.png") if name in labels]
+    if paper:
+        print("wrote " + " and ".join(paper))
+    print("wrote " + " and ".join(str(plots / name) for name in labels if str(plots / name) not in paper))
     return 0
 
 

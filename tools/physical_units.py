@@ -1,0 +1,49 @@
+"""The physical units of a run's outputs: which scale each column of history.csv and bodies.csv carries, and
+the factors and unit names that summary.json records under `scales` for a case with [physical].
+
+history.csv and bodies.csv are in case units (x L, u U, t L/U, ...); a column converts to the case's physical
+units by the factor of its dimension. Used by tools/plot_run.py (axis labels) and tools/to_physical.py.
+"""
+import re
+
+# The dimension of each column, by its name less a trailing body index (x0, fy12, ...).
+DIMENSIONS = {
+    "t": "time", "dt": "time", "u_max": "velocity", "gap_min": "length", "kinetic_energy": "energy",
+    "x": "length", "y": "length", "u": "velocity", "v": "velocity", "omega": "rate",
+    "fx": "force", "fy": "force", "torque": "torque",
+}
+
+# The case's own units of each dimension (docs/case-file.md, "Units").
+CASE_UNITS = {
+    "length": "L", "time": "L/U", "velocity": "U", "rate": "U/L", "force": "rho_f U^2 L",
+    "torque": "rho_f U^2 L^2", "energy": "rho_f U^2 L^2", "pressure": "rho_f U^2",
+}
+
+
+def dimension(column):
+    """The dimension of a history.csv or bodies.csv column, or None for a pure number (theta, step, ...)."""
+    return DIMENSIONS.get(column, DIMENSIONS.get(re.sub(r"\d+$", "", column)))
+
+
+def scales_of(summary):
+    """summary.json's scales (a dict with 'units'), or None for a case in case units."""
+    scales = summary.get("scales")
+    return scales if isinstance(scales, dict) and "units" in scales else None
+
+
+def factor(scales, dim):
+    """What a value of this dimension is multiplied by to be in the physical units (1 in case units)."""
+    return 1.0 if scales is None or dim is None else scales[dim]
+
+
+def unit(scales, dim):
+    """The name of the unit of this dimension: the physical one, or the case's own."""
+    if dim is None:
+        return ""
+    return CASE_UNITS[dim] if scales is None else scales["units"][dim]
+
+
+def label(name, scales, dim):
+    """An axis label: the quantity and its unit in brackets."""
+    u = unit(scales, dim)
+    return f"{name} [{u}]" if u else name
