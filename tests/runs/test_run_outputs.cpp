@@ -88,7 +88,7 @@ TEST(RunOutputs, TinyRunWritesSnapshotsSeriesAndPlots) {
   // Plots.
   if (!python_has_matplotlib())
     GTEST_SKIP() << "/usr/bin/python3 cannot import matplotlib: plots not checked";
-  for (const char* name : {"position_velocity.png", "velocity_vs_height.png"}) {
+  for (const char* name : {"position_velocity.png", "velocity_vs_height.png", "motion.png"}) {
     const fs::path png = out / "plots" / name;
     ASSERT_TRUE(fs::exists(png)) << png << "\n" << r;
     EXPECT_GT(fs::file_size(png), 1000u) << png;
