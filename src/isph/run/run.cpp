@@ -141,7 +141,8 @@ class RunLoop {
 
   RunSummary run() {
     try {
-      if (snapshots_ && !summary_.resumed_from) write_snapshot();
+      // The series by time starts at t = 0; the crossing's snapshot alone (snapshot_interval 0) is just that.
+      if (periodic_snapshots() && !summary_.resumed_from) write_snapshot();
       if (!summary_.resumed_from) progress_.next_snapshot += c_.output.snapshot_interval;
       while (sim_->time() < c_.numerics.end_time - 1e-12 &&
              (c_.numerics.max_steps == 0 || sim_->steps() < c_.numerics.max_steps)) {
@@ -156,7 +157,7 @@ class RunLoop {
       }
     } catch (const NumericalFailure& e) {
       summary_.failure = e.what();
-      if (snapshots_) write_snapshot();
+      if (periodic_snapshots()) write_snapshot();
       finish("failed");
       throw;
     } catch (const std::runtime_error& e) {  // an output that cannot be written (a full disk): keep the rest
@@ -176,6 +177,8 @@ class RunLoop {
   double checkpoint_interval() const {
     return c_.output.checkpoint_interval > 0.0 ? c_.output.checkpoint_interval : 0.25 * c_.numerics.end_time;
   }
+
+  bool periodic_snapshots() const { return snapshots_ && c_.output.snapshot_interval > 0.0; }
 
   bool checkpoint_due() const {
     if (!c_.output.checkpoints) return false;
@@ -211,7 +214,7 @@ class RunLoop {
         progress_.height_snapshot_done = true;
       }
     }
-    if (snapshots_ && c_.output.snapshot_interval > 0.0 && sim_->time() >= progress_.next_snapshot - 1e-9) {
+    if (periodic_snapshots() && sim_->time() >= progress_.next_snapshot - 1e-9) {
       write_snapshot();
       progress_.next_snapshot = next_after(sim_->time(), c_.output.snapshot_interval);
     }
