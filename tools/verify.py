@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Verification of isph on flows with known answers: start-up Couette and Poiseuille flow (exact series),
-decaying Taylor-Green vortices (exact decay rate) and the lid-driven cavity at Re = 100 (Ghia et al. 1982).
+decaying Taylor-Green vortices (exact decay rate), the lid-driven cavity at Re = 100 (Ghia et al. 1982), and
+bodies: a turning disk, Jeffery orbits, a periodic array of cylinders, an in-line oscillating cylinder.
 
 usage:
   verify.py run [--cases couette,poiseuille,taylor_green,lid_cavity] [--isph build/isph] [--jobs N] [--reuse]
@@ -837,7 +838,7 @@ HOW = """\
 
 The first four cases are pure fluid (no `[[bodies]]`) with `gravity = [0, 0]`, so isph solves
 du/dt = −∇p + (1/Re) ∇²u + f. They start on the square lattice; lengths, velocities and times are in each
-case's own scales (its header says which), and ν = 1/Re. The last three have one body each, on the
+case's own scales (its header says which), and ν = 1/Re. The last four have one body each, on the
 body-fitted layout, with the paper's nested viscous form and M = 100 (docs/decisions.md, "Any rigid body",
 says why not the pairwise form); the force and torque are those of `history.csv` (`fx0`, `fy0`, `torque0`),
 the sum of the SPH forces on the body's particles.
@@ -901,6 +902,16 @@ the sum of the SPH forces on the body's particles.
   (as quoted with the Basilisk test `src/test/cylinders.c`: 15.56, 24.83 at c = 0.05, 0.1) to 0.1 % and falls
   1.5 % below it at c = 0.2. Within 3 %. The momentum balance of the cell: F_fluid must equal
   f (A_cell − πr²) within 3 %.
+- **oscillating_cylinder** (`oscillating_cylinder.toml`): a disk of diameter D = 1 moving in line with the
+  prescribed u(t) = −U sin 2πft (U = 1, f = 0.2) through fluid at rest in a closed 16 × 16 box, Re = UD/ν =
+  100, Keulegan–Carpenter number KC = U/(fD) = 5 (Dütsch, Durst, Becker & Lienhart 1998, J. Fluid Mech. 360,
+  249), six periods T = 5 from rest, with `density_relaxation = 0.5` (docs/decisions.md, "Forces on a body
+  that moves through its own wake"). Morison's form F = −½ρC_d D|u|u − ρC_i (πD²/4) du/dt is fitted by least
+  squares to `fx0` over cycles 4–6 (each row weighted by its dt and taken at the middle of its step,
+  `tools/morison.py`); C_d and C_i must be within 5 % of Dütsch et al.'s 2.09 and 1.45, and the peak |F| of
+  cycle 6 within 2 % of cycle 5's (a periodic state). The plot shows the last cycle's force beside Morison's
+  form with isph's and with Dütsch et al.'s coefficients; Dütsch et al.'s own force history (their Fig. 10)
+  is not digitised here (no copy of the figure was at hand), so the reference curve is their coefficients.
 """
 
 

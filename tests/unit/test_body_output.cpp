@@ -158,9 +158,10 @@ TEST(BodyMeans, GoToSummaryJsonWithNullsForAnEmptyWindow) {
   EXPECT_NE(
       json.find(R"("bodies":[{"index":0,"mean_force":[0.5,-1.25],"mean_torque":0.125,)"
                 R"("mean_velocity":[0,-0.25],"mean_omega":0.0625,"final_centre":[4,12.5],"final_theta":0.75,)"
-                R"("body_force":[0,0]},)"
+                R"("final_velocity":[0,0],"final_omega":0,"body_force":[0,0],"diameter":0,"particle_reynolds":0},)"
                 R"({"index":1,"mean_force":null,"mean_torque":null,"mean_velocity":null,"mean_omega":null,)"
-                R"("final_centre":[1,2],"final_theta":0,"body_force":[0,0]}])"),
+                R"("final_centre":[1,2],"final_theta":0,"final_velocity":[0,0],"final_omega":0,"body_force":[0,0],)"
+                R"("diameter":0,"particle_reynolds":null}])"),
       std::string::npos)
       << json;
 }
