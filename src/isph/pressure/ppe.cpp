@@ -6,6 +6,7 @@
 
 #include "isph/core/parallel.hpp"
 #include "isph/core/storage.hpp"
+#include "isph/particles/particle_set.hpp"
 
 namespace isph {
 
@@ -43,6 +44,7 @@ double pressure_source(const Neighbourhood& nb, const Correction& c, const std::
   const double divergence_max = dt * max_over(n, [&](std::size_t i) { return std::abs(rhs[i]); });
   if (relaxation.alpha > 0.0)  // lap(p)/rho = div u*/dt + alpha (1 - psi/psi_0)/(dt tau), after Asai et al.
     for_each_particle(n, [&](std::size_t i) {
+      if (relaxation.phase && (*relaxation.phase)[i] != fluid_phase) return;
       rhs[i] -= relaxation.alpha * (1.0 - nb.psi[i] / relaxation.psi_0) / (dt * relaxation.time);
     });
   const double volume = sum_over(n, [&](std::size_t i) { return 1.0 / nb.psi[i]; });

@@ -19,11 +19,16 @@ struct DensityRelaxation {
   double alpha = 0.0;
   double psi_0 = 1.0;  // the number density of the square lattice of spacing dx
   double time = 1.0;   // tau = h / U: the term moves particles at a speed that does not depend on dt
+  // The phase of each particle, where bodies have any: a solid particle's number density is its body's rigid
+  // layout, which no flow can change, so it takes no term (docs/decisions.md, "Forces on a body that moves
+  // through its own wake").
+  const std::vector<std::int32_t>* phase = nullptr;
 };
 
-// The right-hand side of Eq. (15), -div u* / dt, less alpha (1 - psi_i/psi_0) / (dt tau) where density
-// relaxation is on, with its volume-weighted mean removed so that the pinned row (set to p = 0) absorbs only what is
-// left of the inconsistency of the singular Neumann problem. Returns the largest |div u*|.
+// The right-hand side of Eq. (15), -div u* / dt, less alpha (1 - psi_i/psi_0) / (dt tau) at the fluid's
+// particles where density relaxation is on, with its volume-weighted mean removed so that the pinned row (set
+// to p = 0) absorbs only what is left of the inconsistency of the singular Neumann problem. Returns the
+// largest |div u*|.
 double pressure_source(const Neighbourhood& nb, const Correction& c, const std::vector<Vec2>& u_star,
                        double dt, std::int32_t pinned, Eigen::VectorXd& rhs,
                        DensityRelaxation relaxation = {});

@@ -314,7 +314,8 @@ void Simulation::assemble_pressure(double dt, double& divergence_max) {
   const Neighbourhood nb = neighbourhood();
   ScopedTimer timer(times_.assembly);
   divergence_max = isph::pressure_source(nb, correction_, u_star_, dt, pinned_, rhs_,
-                                         {model_.numerics.density_relaxation, lattice_psi_, model_.h()});
+                                         {model_.numerics.density_relaxation, lattice_psi_, model_.h(),
+                                          &state_.particles.phase});
   ppe_.assemble(nb, correction_, state_.particles.density, laplacian_eta2(), pinned_);
 }
 
