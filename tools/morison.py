@@ -7,7 +7,8 @@ feels the in-line force
 (C_i the added-mass, or inertia, coefficient of a body moving in still fluid). Over each cycle k (t in
 [(k - 1) T, k T], T = 1/f) C_d and C_i are the least-squares fit of history.csv's fx<body>, each row weighted
 by its step dt and taken at the middle of its step (the force of a row is the fluid's over the step that ends
-at t), and the peak |F| is the largest |fx| of the cycle. rho = 1 (the fluid's density in case units).
+at t), and the peak |F| is the largest |fx| of the cycle; the last step, cut short to end at end_time, is
+left out. rho = 1 (the fluid's density in case units).
 
 usage: morison.py RUN_DIR... [--body 0] [--frequency 0.2] [--amplitude 1] [--diameter 1] [--csv FILE]
 """
@@ -42,9 +43,12 @@ def morison_force(t, c_d, c_i, frequency, amplitude=1.0, diameter=1.0):
 
 
 def read_force(run_dir, body=0):
-    """(t at the middle of each step, dt, fx) of a run's history.csv, rows of complete steps only."""
+    """(t at the middle of each step, dt, fx) of a run's history.csv: rows of complete steps, less the last
+    step where it was cut short to end at end_time (dt_limit "end_time"): a step much shorter than the
+    others shows a spike in its force (docs/decisions.md, "A short step's force")."""
     with open(pathlib.Path(run_dir) / "history.csv") as f:
-        rows = [r for r in csv.DictReader(f) if r.get(f"fx{body}") not in (None, "")]
+        rows = [r for r in csv.DictReader(f)
+                if r.get(f"fx{body}") not in (None, "") and r.get("dt_limit") != "end_time"]
     t = np.array([float(r["t"]) for r in rows])
     dt = np.array([float(r["dt"]) for r in rows])
     return t - 0.5 * dt, dt, np.array([float(r[f"fx{body}"]) for r in rows])
@@ -66,8 +70,8 @@ def in_cycles(t, frequency, first, last):
 
 
 def whole_cycles(t, dt, frequency):
-    """How many cycles the history covers to their end."""
-    return int(math.floor((t[-1] + 0.5 * dt[-1]) * frequency + 1e-9))
+    """How many cycles the history covers to within one step of their end (the step left out at the end)."""
+    return int(math.floor((t[-1] + 1.5 * dt[-1]) * frequency + 1e-9))
 
 
 def fit_cycles(t, dt, force, frequency, amplitude=1.0, diameter=1.0):

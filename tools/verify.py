@@ -907,8 +907,9 @@ the sum of the SPH forces on the body's particles.
   100, Keulegan–Carpenter number KC = U/(fD) = 5 (Dütsch, Durst, Becker & Lienhart 1998, J. Fluid Mech. 360,
   249), six periods T = 5 from rest, with `density_relaxation = 0.5` (docs/decisions.md, "Forces on a body
   that moves through its own wake"). Morison's form F = −½ρC_d D|u|u − ρC_i (πD²/4) du/dt is fitted by least
-  squares to `fx0` over cycles 4–6 (each row weighted by its dt and taken at the middle of its step,
-  `tools/morison.py`); C_d and C_i must be within 5 % of Dütsch et al.'s 2.09 and 1.45, and the peak |F| of
+  squares to `fx0` over cycles 4–6 (each row weighted by its dt and taken at the middle of its step, the
+  last step left out where it was cut short to end at t = 30, since a short step's force is a spike by
+  construction: docs/decisions.md, "A short step's force"; `tools/morison.py`); C_d and C_i must be within 5 % of Dütsch et al.'s 2.09 and 1.45, and the peak |F| of
   cycle 6 within 2 % of cycle 5's (a periodic state). The plot shows the last cycle's force beside Morison's
   form with isph's and with Dütsch et al.'s coefficients; Dütsch et al.'s own force history (their Fig. 10)
   is not digitised here (no copy of the figure was at hand), so the reference curve is their coefficients.
