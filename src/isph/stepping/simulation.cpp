@@ -116,7 +116,10 @@ Simulation::Simulation(Model model, std::optional<State> resumed)
   }
   rhs_.setZero(static_cast<Eigen::Index>(n));
   p_.setZero(static_cast<Eigen::Index>(n));
+  // The bodies' state at the start of the step: advance() sets it every step; a phase called on its own (a
+  // benchmark's) reads it as the state the simulation starts from.
   bodies_before_.resize(state_.bodies.size());
+  for (std::size_t b = 0; b < state_.bodies.size(); ++b) bodies_before_[b] = state_.bodies[b].state;
   contact_bodies_.resize(state_.bodies.size());
   for (std::size_t b = 0; b < state_.bodies.size(); ++b) {
     ContactBody& body = contact_bodies_[b];
