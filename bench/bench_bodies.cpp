@@ -4,12 +4,10 @@
 // 1.5 dx apart on a square lattice, so that every neighbouring pair is within the contact's range.
 #include <benchmark/benchmark.h>
 
-#include <map>
 #include <memory>
 #include <vector>
 
-#include "isph/model/model.hpp"
-#include "isph/stepping/simulation.hpp"
+#include "cached_start.hpp"
 
 namespace {
 
@@ -18,18 +16,9 @@ using isph::Simulation;
 constexpr double bench_dt = 0.02;
 constexpr int resolution = 8;  // d/dx: a 62.5 x 62.5 box holds 250,000 particles
 
-// The scene of each body count: its model and its state one step after release, built once. Every benchmark
-// steps or times a Simulation of its own made from them (outside the timed loop), so that no benchmark sees
-// what another one did to its scene.
-struct Scene {
-  isph::Model model;
-  isph::State state;
-};
-
-const Scene& scene(int bodies) {
-  static std::map<int, Scene> scenes;
-  auto found = scenes.find(bodies);
-  if (found == scenes.end()) {
+// The start of each body count's scene: one step after release.
+const Start& scene(int bodies) {
+  return cached_start(bodies, 1, [bodies] {
     isph::Model c;
     c.name = "bench_bodies";
     c.domain = isph::Domain(62.5, 62.5);
@@ -44,17 +33,14 @@ const Scene& scene(int bodies) {
       body.density_ratio = 2.0;
       c.bodies.push_back(body);
     }
-    Simulation sim(c);
-    sim.advance();
-    found = scenes.emplace(bodies, Scene{c, sim.state()}).first;
-  }
-  return found->second;
+    return c;
+  });
 }
 
 // A simulation of the scene in the middle of a step, where the body phases run: neighbours, phases and the
 // predictor (with its projection and contact) done.
 std::unique_ptr<Simulation> mid_step(const benchmark::State& state) {
-  const Scene& s = scene(static_cast<int>(state.range(0)));
+  const Start& s = scene(static_cast<int>(state.range(0)));
   auto sim = std::make_unique<Simulation>(s.model, s.state);
   sim->find_neighbours();
   sim->update_phases();
@@ -106,7 +92,7 @@ void BM_BodyUpdate(benchmark::State& state) {  // Eq. (17) for the bodies, their
 }
 
 void BM_WholeStep(benchmark::State& state) {  // everything, for the share of the body phases
-  const Scene& s = scene(static_cast<int>(state.range(0)));
+  const Start& s = scene(static_cast<int>(state.range(0)));
   Simulation sim(s.model, s.state);
   for (auto _ : state) sim.advance();
   count(state, sim);

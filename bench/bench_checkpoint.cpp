@@ -44,8 +44,9 @@ int main(int argc, char** argv) {
     isph::Simulation sim(c);
     const double step = median_seconds([&] { sim.advance(); });
     const isph::CaseOfRun case_of{c.name, isph::model_listing(c), {}};
-    const double write = median_seconds(
-        [&] { isph::write_checkpoint(file, case_of, sim.state(), sim.solver_memory(), isph::RunProgress{}); });
+    const double write = median_seconds([&] {
+      isph::write_checkpoint(file, case_of, sim.state(), sim.solver_memory(), isph::RunProgress{});
+    });
     const double read = median_seconds([&] { isph::read_checkpoint(file); });
     isph::CsrMatrix kept;
     const double copy = median_seconds([&] { kept = sim.pressure_system().matrix(); });

@@ -2,10 +2,9 @@
 // (d/dx = 9, 18, 36, 72: about 16k, 62k, 250k and 1M particles), on a state two steps after release.
 #include <benchmark/benchmark.h>
 
-#include <map>
 #include <memory>
 
-#include "isph/model/model.hpp"
+#include "cached_start.hpp"
 #include "isph/pressure/linear_solver.hpp"
 #include "isph/stepping/simulation.hpp"
 
@@ -19,18 +18,9 @@ constexpr double bench_dt = 0.05;
 // preconditioner of that step.
 enum class Scene { c100, c100a_stiff_block, c100a_jacobi, c100a_amg };
 
-// The model of each resolution and scene and its state two steps after release, built once. Every benchmark
-// times a Simulation of its own made from them (outside the timed loop), so that no benchmark sees what
-// another one did to its scene.
-struct Start {
-  isph::Model model;
-  isph::State state;
-};
-
+// The start of each resolution and scene: two steps after release.
 const Start& start(int resolution, Scene kind) {
-  static std::map<std::pair<int, Scene>, Start> starts;
-  auto found = starts.find({resolution, kind});
-  if (found == starts.end()) {
+  return cached_start(std::pair{resolution, kind}, 2, [resolution, kind] {
     isph::Model c;
     c.name = "bench";
     c.bodies.push_back(isph::BodySpec{});
@@ -45,11 +35,8 @@ const Start& start(int resolution, Scene kind) {
     c.numerics.resolution = resolution;
     c.output.snapshot_interval = 0.0;
     c.output.plots = false;
-    Simulation sim(c);
-    for (int s = 0; s < 2; ++s) sim.advance();
-    found = starts.emplace(std::pair{resolution, kind}, Start{c, sim.state()}).first;
-  }
-  return found->second;
+    return c;
+  });
 }
 
 // A simulation of the scene at the benchmark's resolution in the middle of its third step, with every
