@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
                         "sin(2*_pi*y) + cos(2*_pi*x)"};
   m.numerics.layout = isph::Layout::lattice;
   m.numerics.resolution = n;
+  m.output.checkpoints = false;  // as a run that writes none: the solver keeps no copy of its set-up's matrix
   isph::Simulation<3> sim(std::move(m));
   sim.advance();
   const isph::PhaseTimes before = sim.times();

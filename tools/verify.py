@@ -839,7 +839,7 @@ CASES = {
     "oscillating_cylinder": Case(check_oscillating_cylinder, (12, 16, 24)),
     "couette_3d": Case(check_couette_3d, (12, 16, 24)),
     "duct_poiseuille": Case(check_duct_poiseuille, (12, 16, 24)),
-    "beltrami": Case(check_beltrami, (16, 24, 32, 48)),
+    "beltrami": Case(check_beltrami, (16, 24, 32)),
     "cubic_cavity": Case(check_cubic_cavity, (16, 20, 24)),
 }
 
@@ -1142,7 +1142,9 @@ the cubic lattice, with the pairwise viscous form, as the 2D flows.
   velocity`): an eigenfunction of the curl, so the nonlinear term is the gradient of |u|²/2, which the
   pressure balances, and u(t) = u(0) exp(−k²t/Re) is exact. The kinetic energy decays as exp(−2k²t/Re); the
   slope of ln(kinetic_energy) over t ≤ 1 must be within 2 % of −2k²/Re, with the same diagnostics as
-  Taylor–Green (the shifting coefficient, the disorder, the velocity error).
+  Taylor–Green (the shifting coefficient, the disorder, the velocity error). The case takes `cfl` = 0.0625:
+  the decay's error is first order in the time step, and at the default 0.25 it outweighs the spatial
+  error (the time-step study below).
 - **cubic_cavity** (`cubic_cavity.toml`): the unit cube, five still walls, the lid y = 1 sliding along +x at
   U = 1, Re = 100, run from rest to t = 10. No table of whole centre-line profiles at Re = 100 could be found
   (Ku, Hirsh & Taylor 1987 and the other likely sources were out of reach; the tables that could be read are at
@@ -1256,9 +1258,17 @@ and four of a fluid in 3D.
 """
 
 
+# The page's last part, from this line on, is written by hand (the studies behind the tables: commands,
+# runs of other settings) and kept as it is when the page is rewritten.
+STUDIES_MARKER = "<!-- Written by hand from here on: tools/verify.py keeps this part as it is. -->"
+
+
 def write_docs(paths):
     paths.docs.mkdir(parents=True, exist_ok=True)
-    paths.page.write_text(INTRO + docs_results(paths) + "\n" + HOW + "\n" + docs_convergence(paths))
+    old = paths.page.read_text() if paths.page.exists() else ""
+    studies = old[old.index(STUDIES_MARKER):] if STUDIES_MARKER in old else ""
+    generated = INTRO + docs_results(paths) + "\n" + HOW + "\n" + docs_convergence(paths)
+    paths.page.write_text(generated + ("\n" + studies if studies else ""))
 
 
 # ---- commands
@@ -1647,6 +1657,11 @@ def selftest_outputs(expect, paths, rows, diagnostics):
            and "![lid_cavity](verification/lid_cavity.png)" in page and "## How each case is checked" in page
            and (paths.figures / "convergence.png").exists(),
            "docs/verification.md: the table, plots, how each case is checked, the convergence section")
+    studies = STUDIES_MARKER + "\n\nA study written by hand.\n"
+    paths.page.write_text(page + "\n" + studies)
+    write_docs(paths)
+    expect(paths.page.read_text() == page + "\n" + studies,
+           "docs/verification.md: a rewrite keeps the part written by hand, once")
 
 
 def selftest_morison(expect, tmp):

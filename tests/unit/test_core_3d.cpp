@@ -167,9 +167,8 @@ void expect_rows_match_brute_force(const Domain<3>& d) {
       // The stored kernel values are those of the pair's distance.
       const V rij = cloud.points.position[i] - p;
       const double r = norm(rij);
-      EXPECT_DOUBLE_EQ(cloud.list.W[e], k.W(r));
-      const V expected = r > 0.0 ? (k.dW(r) / r) * rij : V{};
-      for (int a = 0; a < 3; ++a) EXPECT_DOUBLE_EQ(cloud.list.gradW[e][a], expected[a]);
+      EXPECT_FLOAT_EQ(cloud.list.W[e], static_cast<float>(k.W(r)));  // stored in single precision in 3D
+      EXPECT_FLOAT_EQ(cloud.list.gradient[e], static_cast<float>(r > 0.0 ? k.dW(r) / r : 0.0));
     }
     ASSERT_EQ(got, brute_force_neighbours(real, d, real[i], support)) << "row " << i;
   }

@@ -141,26 +141,26 @@ TYPED_TEST(KernelTest, PairGradientIsAntisymmetric) {
     for (auto e = list.begin(i); e < list.end(i); ++e) {
       const auto j = list.index[e];
       if (j == static_cast<std::int32_t>(i)) {
-        EXPECT_EQ(list.gradW[e].x, 0.0);
-        EXPECT_EQ(list.gradW[e].y, 0.0);
+        EXPECT_EQ(list.gradient[e].x, 0.0);
+        EXPECT_EQ(list.gradient[e].y, 0.0);
         continue;
       }
       const auto back = entry(static_cast<std::size_t>(j), static_cast<std::int32_t>(i));
       ASSERT_GE(back, 0) << "pair (" << i << ", " << j << ") is not symmetric";
       // The same r enters both rows (|x_i - x_j| is computed from negated differences): bitwise equal.
       EXPECT_EQ(list.W[back], list.W[e]);
-      EXPECT_EQ(list.gradW[back].x, -list.gradW[e].x);
-      EXPECT_EQ(list.gradW[back].y, -list.gradW[e].y);
+      EXPECT_EQ(list.gradient[back].x, -list.gradient[e].x);
+      EXPECT_EQ(list.gradient[back].y, -list.gradient[e].y);
       const Vec2 rij = points.position[i] - points.position[j];
-      EXPECT_LT(dot(list.gradW[e], rij), 0.0) << "grad_i W_ij must point from i towards j";
+      EXPECT_LT(dot(list.gradient[e], rij), 0.0) << "grad_i W_ij must point from i towards j";
       // Central differences of W(|x_i + d - x_j|) in x_i: error ~ delta^2 |W'''|, rounding eps W / delta.
       const double delta = 1e-6 * h;
       auto w_at = [&](Vec2 d) { return k.W(norm(rij + d)); };
       const Vec2 fd{(w_at({delta, 0.0}) - w_at({-delta, 0.0})) / (2.0 * delta),
                     (w_at({0.0, delta}) - w_at({0.0, -delta})) / (2.0 * delta)};
       const double tol = 1e-6 * k.norm / h;
-      EXPECT_NEAR(list.gradW[e].x, fd.x, tol);
-      EXPECT_NEAR(list.gradW[e].y, fd.y, tol);
+      EXPECT_NEAR(list.gradient[e].x, fd.x, tol);
+      EXPECT_NEAR(list.gradient[e].y, fd.y, tol);
       ++pairs;
     }
   }

@@ -35,7 +35,7 @@ std::vector<Entry> brute_force_row(const Points<2>& points, const QuinticSpline<
 
 std::vector<Entry> list_row(const NeighbourList<2>& list, std::size_t i) {
   std::vector<Entry> row;
-  for (auto e = list.begin(i); e < list.end(i); ++e) row.push_back({list.index[e], list.W[e], list.gradW[e]});
+  for (auto e = list.begin(i); e < list.end(i); ++e) row.push_back({list.index[e], list.W[e], list.gradient[e]});
   std::sort(row.begin(), row.end(), [](const Entry& a, const Entry& b) { return a.j < b.j; });
   return row;
 }

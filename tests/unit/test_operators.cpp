@@ -255,7 +255,7 @@ double predicted_local_laplacian(const test::Cloud& cloud, std::size_t i, const 
   for (auto k = cloud.list.begin(i); k < cloud.list.end(i); ++k) {
     const auto j = cloud.list.index[k];
     const Vec2 rij = nb.r_ij(i, j);
-    a_star += (nb.volume(j) * norm2(rij) / (norm2(rij) + eta2)) * Mat2::outer(-rij, cloud.list.gradW[k]);
+    a_star += (nb.volume(j) * norm2(rij) / (norm2(rij) + eta2)) * Mat2::outer(-rij, cloud.list.gradient[k]);
   }
   const double contraction = H(0, 0) * a_star(0, 0) + H(0, 1) * a_star(0, 1) + H(1, 0) * a_star(1, 0) + H(1, 1) * a_star(1, 1);
   return cloud.correction.laplacian_factor[i] * 0.5 * contraction;
@@ -322,7 +322,7 @@ TEST_P(Operators, LaplacianOfALinearFieldIsItsZerothMomentTerm) {
     Vec2 m;
     for (auto k = cloud_.list.begin(i); k < cloud_.list.end(i); ++k) {
       const double r2 = norm2(nb.r_ij(i, cloud_.list.index[k]));
-      m += (nb.volume(cloud_.list.index[k]) * r2 / (r2 + kEta2)) * cloud_.list.gradW[k];
+      m += (nb.volume(cloud_.list.index[k]) * r2 / (r2 + kEta2)) * cloud_.list.gradient[k];
     }
     m = cloud_.correction.laplacian_factor[i] * m;
     m_max = std::max(m_max, norm(m) * kH);

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "isph/core/storage.hpp"
@@ -38,7 +39,10 @@ void NeighbourList<D>::build(const Points<D>& points, const Kernel<D>& kernel, C
   const auto total = static_cast<std::size_t>(offset[n]);
   resize_for_overwrite(index, total);
   resize_for_overwrite(W, total);
-  resize_for_overwrite(gradW, total);
+  resize_for_overwrite(gradient, total);
+  row_r2_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  const auto longest = static_cast<std::size_t>(n > 0 ? *std::max_element(count_.begin(), count_.end()) : 0);
+  for (auto& row : row_r2_) resize_for_overwrite(row, longest);
 
   kernel.visit([&](const auto& k) {
     // Locals of the lambda, not of build(): clang 14 cannot reach build()'s locals from inside the loop.
@@ -47,26 +51,28 @@ void NeighbourList<D>::build(const Points<D>& points, const Kernel<D>& kernel, C
     const auto& position_of_slot = slot_position;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      // The row's neighbours first, with r_ij in gradW and |r_ij|^2 in W; then the kernel over the row, a
-      // loop without branches.
+      // The row's neighbours first, with |r_ij|^2 in the thread's scratch row (double, whatever the
+      // precision kept); then the kernel over the row, a loop without branches.
+      double* const r2 = row_r2_[static_cast<std::size_t>(omp_get_thread_num())].data();
       const Vec<D> xi = x[i];
-      std::int64_t at = offset[i];
+      const std::int64_t row = offset[i];
+      std::int64_t at = row;
       grid.for_each_run_near(xi, [&](std::int32_t first, std::int32_t last) {
         for (std::int32_t s = first; s < last; ++s) {
           const Vec<D> rij = xi - position_of_slot[s];
-          const double r2 = norm2(rij);
-          if (r2 >= cutoff2) continue;
+          const double d2 = norm2(rij);
+          if (d2 >= cutoff2) continue;
           index[at] = point_of_slot[s];
-          W[at] = r2;
-          gradW[at] = rij;
+          r2[at - row] = d2;
+          PairData<D>::hold(gradient[at], rij);
           ++at;
         }
       });
-      for (std::int64_t m = offset[i]; m < at; ++m) {
-        const double r = std::sqrt(W[m]);
-        W[m] = k.W(r);
+      for (std::int64_t m = row; m < at; ++m) {
+        const double r = std::sqrt(r2[m - row]);
+        W[m] = static_cast<typename PairData<D>::Value>(k.W(r));
         const double dW_over_r = k.dW(r) / (r > 0.0 ? r : 1.0);  // the self pair (r = 0) has no gradient
-        gradW[m] = (r > 0.0 ? dW_over_r : 0.0) * gradW[m];
+        gradient[m] = PairData<D>::store(r > 0.0 ? dW_over_r : 0.0, gradient[m]);
       }
     }
   });

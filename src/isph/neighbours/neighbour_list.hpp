@@ -12,12 +12,41 @@
 
 namespace isph {
 
+// What a pair keeps besides j, by dimension (docs/decisions.md, "Three dimensions"). 2D: W and
+// grad_i W_ij in double, 28 bytes a pair with j. 3D, where a row is four times as long and the list would
+// outweigh everything else: W and W'(r)/r in single precision, 12 bytes a pair, the gradient formed where
+// it is used as (W'(r)/r) r_ij from the points' positions (Neighbourhood::grad_W). Sums over them are
+// taken in double.
+template <int D>
+struct PairData;
+
+template <>
+struct PairData<2> {
+  using Value = double;
+  using Gradient = Vec<2>;  // grad_i W_ij
+  // The build keeps r_ij in the pair's slot until the kernel is evaluated over the row.
+  static void hold(Gradient& slot, const Vec<2>& rij) { slot = rij; }
+  static Gradient store(double dW_over_r, const Gradient& held_rij) { return dW_over_r * held_rij; }
+  template <class Rij>
+  static Vec<2> gradient(const Gradient& g, Rij&&) { return g; }
+};
+
+template <>
+struct PairData<3> {
+  using Value = float;
+  using Gradient = float;  // W'(r) / r
+  static void hold(Gradient&, const Vec<3>&) {}
+  static Gradient store(double dW_over_r, Gradient) { return static_cast<float>(dW_over_r); }
+  template <class Rij>
+  static Vec<3> gradient(Gradient g, Rij&& rij) { return static_cast<double>(g) * rij(); }
+};
+
 template <int D>
 struct NeighbourList {
   std::vector<std::int64_t> offset;  // row i is [offset[i], offset[i+1])
   std::vector<std::int32_t> index;   // j, an index into Points
-  std::vector<double> W;             // W(r_ij) of the main kernel
-  std::vector<Vec<D>> gradW;         // grad_i W_ij = W'(r) r_ij / r
+  std::vector<typename PairData<D>::Value> W;           // W(r_ij) of the main kernel
+  std::vector<typename PairData<D>::Gradient> gradient;  // grad_i W_ij as PairData keeps it, 0 for the self pair
 
   std::size_t rows() const { return offset.empty() ? 0 : offset.size() - 1; }
   std::int64_t begin(std::size_t i) const { return offset[i]; }
@@ -29,6 +58,7 @@ struct NeighbourList {
 
  private:
   std::vector<std::int32_t> count_;
+  std::vector<std::vector<double>> row_r2_;  // per thread: |r_ij|^2 of the row being filled
 };
 
 }  // namespace isph

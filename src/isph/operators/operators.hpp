@@ -20,6 +20,10 @@ struct Neighbourhood {
 
   double volume(std::int32_t j) const { return volumes[static_cast<std::size_t>(j)]; }
   Vec<D> r_ij(std::size_t i, std::int32_t j) const { return points.position[i] - points.position[j]; }
+  // grad_i W_ij of pair k of row i, from what the list keeps of it (PairData).
+  Vec<D> grad_W(std::size_t i, std::int64_t k) const {
+    return PairData<D>::gradient(list.gradient[k], [&] { return r_ij(i, list.index[k]); });
+  }
   // W_ij of another kernel than the list's, evaluated from the distance.
   template <class K>
   double W(const K& kernel, std::size_t i, std::int32_t j) const {
@@ -60,7 +64,7 @@ Mat<D> corrective_tensor(const Neighbourhood<D>& nb, std::size_t i) {
   Mat<D> a;
   for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
     const auto j = nb.list.index[k];
-    a += nb.volume(j) * Mat<D>::outer(-nb.r_ij(i, j), nb.list.gradW[k]);
+    a += nb.volume(j) * Mat<D>::outer(-nb.r_ij(i, j), nb.grad_W(i, k));
   }
   return a;
 }
@@ -71,7 +75,7 @@ Vec<D> gradient(const Neighbourhood<D>& nb, const Correction<D>& c, const std::v
   Vec<D> b;
   for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
     const auto j = nb.list.index[k];
-    b += (nb.volume(j) * (f[nb.points.parent[j]] - f[i])) * nb.list.gradW[k];
+    b += (nb.volume(j) * (f[nb.points.parent[j]] - f[i])) * nb.grad_W(i, k);
   }
   return b * c.a_inverse[i];
 }
@@ -85,7 +89,7 @@ Mat<D> vector_gradient(const Neighbourhood<D>& nb, const Correction<D>& c, const
   for (auto k = nb.list.begin(i); k < nb.list.end(i); ++k) {
     const auto j = nb.list.index[k];
     const Vec<D> u_j = j < n_real ? u[j] : nb.points.velocity_at(u, j);  // a real point: S = 1, b = 0
-    B += nb.volume(j) * Mat<D>::outer(u_j - u[i], nb.list.gradW[k]);
+    B += nb.volume(j) * Mat<D>::outer(u_j - u[i], nb.grad_W(i, k));
   }
   return B * c.a_inverse[i];
 }
@@ -93,7 +97,7 @@ Mat<D> vector_gradient(const Neighbourhood<D>& nb, const Correction<D>& c, const
 // The weight of pair k of row i in Eq. (18): grad f_i = sum_k (f_j - f_i) V_j gradW_ij a_i^{-1} (row form).
 template <int D>
 Vec<D> gradient_weight(const Neighbourhood<D>& nb, const Correction<D>& c, std::size_t i, std::int64_t k) {
-  return nb.volume(nb.list.index[k]) * (nb.list.gradW[k] * c.a_inverse[i]);
+  return nb.volume(nb.list.index[k]) * (nb.grad_W(i, k) * c.a_inverse[i]);
 }
 
 // Divergence: the trace of the corrected gradient.
@@ -109,7 +113,7 @@ double laplacian_weight(const Neighbourhood<D>& nb, const Correction<D>& c, std:
   const auto j = nb.list.index[k];
   const Vec<D> rij = nb.r_ij(i, j);
   const double d2 = norm2(rij) + eta2;  // zero only for the self pair with eta = 0, whose weight is 0
-  return d2 > 0.0 ? c.laplacian_factor[i] * nb.volume(j) * dot(rij, nb.list.gradW[k]) / d2 : 0.0;
+  return d2 > 0.0 ? c.laplacian_factor[i] * nb.volume(j) * dot(rij, nb.grad_W(i, k)) / d2 : 0.0;
 }
 
 // Eq. (20) applied to a vector field with a pair coefficient: sum_j w_ij coef_ij (u_i - u_j).

@@ -36,7 +36,7 @@ Vec<D> nested_viscous_divergence(const Neighbourhood<D>& nb, const Correction<D>
     const auto j = nb.list.index[k];
     const Mat<D> dtau = (j < n_real ? w.stress[j] : stress_at(nb, w.grad_u, mu, j)) - tau_i;
     const double v = nb.volume(j);
-    for (int m = 0; m < D; ++m) B[m] += v * Mat<D>::outer(dtau.row(m), nb.list.gradW[k]);
+    for (int m = 0; m < D; ++m) B[m] += v * Mat<D>::outer(dtau.row(m), nb.grad_W(i, k));
   }
   const Mat<D>& ainv = c.a_inverse[i];
   return make_vec<D>([&](int m) { return (B[m] * ainv).trace(); });

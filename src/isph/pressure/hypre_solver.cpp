@@ -38,8 +38,13 @@ void refuse_small_file_size_limit() {
 
 class HypreBiCGSTAB final : public LinearSolver {
  public:
-  HypreBiCGSTAB(double tolerance, int max_iterations, int reuse, int ranks, AmgSmoother smoother)
-      : tolerance_(tolerance), max_iterations_(max_iterations), max_reuse_(reuse), smoother_(smoother) {
+  HypreBiCGSTAB(double tolerance, int max_iterations, int reuse, int ranks, AmgSmoother smoother,
+                bool keep_setup_matrix)
+      : tolerance_(tolerance),
+        max_iterations_(max_iterations),
+        max_reuse_(reuse),
+        smoother_(smoother),
+        keep_setup_matrix_(keep_setup_matrix) {
     refuse_small_file_size_limit();
     ensure_mpi();
     if (ranks > 1) {
@@ -114,7 +119,7 @@ class HypreBiCGSTAB final : public LinearSolver {
     if (rebuild) {
       system_->rebuild_hierarchy(tolerance_, max_iterations_, smoother_);
       memory_.solves_on_hierarchy = 0;
-      memory_.hierarchy_matrix = A;
+      if (keep_setup_matrix_) memory_.hierarchy_matrix = A;
     }
     SolveReport report = system_->solve(tolerance_);
     std::copy_n(system_->x(), system_->count(), x.data());
@@ -127,6 +132,7 @@ class HypreBiCGSTAB final : public LinearSolver {
   int max_iterations_;
   int max_reuse_;  // steps on one AMG hierarchy at the most
   AmgSmoother smoother_;
+  bool keep_setup_matrix_;  // for a checkpoint (make_linear_solver)
   int size_ = 0;
   std::unique_ptr<SolverRanks> ranks_;   // the helper ranks, if any (declared first: destroyed last)
   std::unique_ptr<HypreSystem> system_;  // this process's rows, reused while the size stays
@@ -137,8 +143,9 @@ class HypreBiCGSTAB final : public LinearSolver {
 }  // namespace
 
 std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterations, int amg_reuse,
-                                                int ranks, AmgSmoother smoother) {
-  return std::make_unique<HypreBiCGSTAB>(tolerance, max_iterations, amg_reuse, ranks, smoother);
+                                                int ranks, AmgSmoother smoother, bool keep_setup_matrix) {
+  return std::make_unique<HypreBiCGSTAB>(tolerance, max_iterations, amg_reuse, ranks, smoother,
+                                         keep_setup_matrix);
 }
 
 }  // namespace isph
@@ -148,7 +155,7 @@ std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterat
 #include "isph/core/errors.hpp"
 
 namespace isph {
-std::unique_ptr<LinearSolver> make_hypre_solver(double, int, int, int, AmgSmoother) {
+std::unique_ptr<LinearSolver> make_hypre_solver(double, int, int, int, AmgSmoother, bool) {
   throw InputError(
       "numerics.ppe_solver = \"bicgstab-amg\": this isph was built without hypre (libhypre-dev)");
 }

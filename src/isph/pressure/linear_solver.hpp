@@ -21,7 +21,7 @@ struct SolveReport {
 // matrix its hierarchy was built on and how many solves the hierarchy has served. A checkpoint keeps it, so
 // that a resumed run rebuilds the very hierarchy the uninterrupted run would still be using.
 struct SolverMemory {
-  CsrMatrix hierarchy_matrix;  // no rows: no hierarchy (the next solve builds one)
+  CsrMatrix hierarchy_matrix;  // no rows: no hierarchy (the next solve builds one), or not kept
   int solves_on_hierarchy = 0;
   int fresh_iterations = 0;  // iterations of the first solve on it (the test of its ageing)
 };
@@ -37,10 +37,13 @@ class LinearSolver {
   virtual void restore(const SolverMemory&) {}
 };
 
-// amg_reuse: steps one AMG hierarchy may serve; ranks: MPI ranks of the solve (both bicgstab-amg only: the
-// Eigen solvers run on this process, with its OpenMP threads).
+// amg_reuse: steps one AMG hierarchy may serve; ranks: MPI ranks of the solve; keep_setup_matrix: keep a
+// copy of the matrix of each AMG set-up in SolverMemory, which only a checkpoint needs (12 bytes a nonzero,
+// some 1.3 KB a particle in 3D); all three bicgstab-amg only: the Eigen solvers run on this process, with
+// its OpenMP threads.
 std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind, double tolerance, int max_iterations,
                                                  int amg_reuse = 20, int ranks = 1,
-                                                 AmgSmoother smoother = AmgSmoother::l1_gauss_seidel);
+                                                 AmgSmoother smoother = AmgSmoother::l1_gauss_seidel,
+                                                 bool keep_setup_matrix = true);
 
 }  // namespace isph

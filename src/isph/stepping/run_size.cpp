@@ -36,10 +36,11 @@ double bytes_per_particle(LinearSolverKind solver) {
 constexpr double implicit_viscosity_bytes = 250.0;  // per particle, with numerics.viscous_step = "implicit"
 constexpr double helper_bytes = 1300.0;             // per particle in the helper ranks' rows (bicgstab-amg)
 
-// A 3D particle has about four times the neighbours, and so the matrix rows and pairs, of a 2D one: 7,961
-// bytes a particle measured at 1M particles in 3D with bicgstab-amg (isph_bench_3d, docs/performance.md)
-// against the 1,900 above. Every per-particle figure is scaled by it in 3D.
-constexpr double bytes_3d_over_2d = 4.2;
+// A 3D particle has about four times the neighbours, and so the matrix rows and pairs, of a 2D one, with
+// a more compact neighbour list (docs/decisions.md, "Three dimensions"): 6,262 bytes a particle measured in
+// a 64k-particle 3D run with bicgstab-amg and checkpoints, against the 1,900 above. Every per-particle
+// figure is scaled by it in 3D.
+constexpr double bytes_3d_over_2d = 3.3;
 
 // The rows of the pressure matrix: the points within a kernel support of reach r dx, and the diagonal.
 template <int D>
