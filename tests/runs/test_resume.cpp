@@ -37,6 +37,8 @@ std::vector<ResumeCase> resume_cases() {
        "[numerics]\nresolution = 8\n"},
       {"prescribed_rotating_disk", read_file(source_dir() / "cases/verification/rotating_disk.toml")},
       {"three_dimensional_beltrami", read_file(source_dir() / "cases/verification/beltrami.toml")},
+      {"incremental_oscillating_cylinder",  // the pressure the incremental projection carries is in the state
+       read_file(source_dir() / "cases/verification/oscillating_cylinder.toml")},
   };
 }
 
@@ -48,6 +50,9 @@ std::vector<std::string> small(const std::string& name) {
   if (std::string(name) == "three_dimensional_beltrami")  // 1,728 particles, triply periodic
     return {"numerics.resolution=12", "numerics.end_time=0.2", "output.checkpoint_interval=0.05",
             "output.snapshot_interval=0.05"};
+  if (std::string(name) == "incremental_oscillating_cylinder")
+    return {"numerics.resolution=6", "numerics.end_time=1", "output.checkpoint_interval=0.25",
+            "numerics.projection=incremental"};
   if (std::string(name) == "contact_disks_on_the_floor")
     return {"numerics.end_time=1.2", "output.checkpoint_interval=0.3"};
   return {"numerics.resolution=6", "numerics.end_time=1", "output.checkpoint_interval=0.25"};

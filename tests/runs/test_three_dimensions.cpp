@@ -140,9 +140,9 @@ TEST(ThreeDimensions, ThePlaneCouetteOfA3dSlabIsThatOf2d) {
 // eigenfunction of the curl (curl u = k u), so u . grad u = grad(|u|^2 / 2) and u(t) = u(0) exp(-k^2 t / Re):
 // the kinetic energy decays as exp(-2 k^2 t / Re). The rate is the least-squares slope of ln KE over
 // t = 0 ... 0.5, from the cubic lattice with the solver's shifting (0.06) and nested viscous form. Observed:
-// +6.5 % too fast at L/dx = 24, so this coarse run checks the 3D step to 10 %; the 2 % of the issue is for
-// `make verify` at a finer spacing (the 2D Taylor-Green row of cases/verification/taylor_green.toml, the same
-// k, is within 0.2 % at L/dx = 50).
+// +6.5 % too fast at L/dx = 24 and the default cfl, so this coarse run checks the 3D step to 10 %. The error
+// is first order in the time step; `make verify`'s row (cases/verification/beltrami.toml) takes a quarter of
+// the step and is within 2 % (docs/verification.md).
 TEST(ThreeDimensions, BeltramiFlowDecaysAtAboutItsExactRate) {
   Model<3> m;
   m.domain = Domain<3>(1.0, 1.0, 1.0);

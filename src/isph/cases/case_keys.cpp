@@ -310,6 +310,7 @@ std::vector<KeySpec<D>> make_keys() {
       choice<D>("viscous_preconditioner", &N::viscous_preconditioner, viscous_preconditioner_names,
              "preconditioner of the implicit viscous solve"),
       choice<D>("viscous_step", &N::viscous_step, viscous_step_names, "time integration of the viscous term"),
+      choice<D>("projection", &N::projection, projection_names, "the pressure projection: whole or incremental"),
       key<D>("viscous_tolerance", &N::viscous_tolerance, "", Range{0.0, 1.0, false, false},
           "relative residual of the implicit viscous solve"),
       key<D>("viscous_max_iterations", &N::viscous_max_iterations, "", at_least(1),

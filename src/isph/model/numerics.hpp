@@ -14,6 +14,7 @@ enum class ViscousOperator { nested, pairwise };                               /
 enum class WallBand { pairwise, nested };                                      // docs/decisions.md
 enum class ViscousPreconditioner { stiff_block, amg, jacobi };                          // docs/decisions.md
 enum class ViscousStep { explicit_euler, backward_euler };                     // notes §10
+enum class Projection { non_incremental, incremental };                        // docs/decisions.md
 enum class RigidWeights { uniform, mass };                                     // notes §6
 enum class LinearSolverKind { bicgstab_amg, bicgstab_ilut, bicgstab_jacobi };  // notes §8
 enum class AmgSmoother { l1_gauss_seidel, symmetric_gauss_seidel };
@@ -43,6 +44,12 @@ inline constexpr std::array<Named<WallBand>, 2> wall_band_names{{
 inline constexpr std::array<Named<ViscousStep>, 2> viscous_step_names{{
     {"explicit", ViscousStep::explicit_euler, "forward Euler in the predictor, Eq. (13), the paper's"},
     {"implicit", ViscousStep::backward_euler, "backward Euler, one matrix-free BiCGSTAB solve per step"},
+}};
+inline constexpr std::array<Named<Projection>, 2> projection_names{{
+    {"non-incremental", Projection::non_incremental,
+     "the whole pressure from each step's divergence, Eq. (15), the paper's (Cummins & Rudman)"},
+    {"incremental", Projection::incremental,
+     "the last step's pressure gradient in the predictor and its increment from the PPE (van Kan 1986)"},
 }};
 inline constexpr std::array<Named<ViscousPreconditioner>, 3> viscous_preconditioner_names{{
     {"stiff-block", ViscousPreconditioner::stiff_block,
@@ -79,6 +86,7 @@ struct Numerics {
   ViscousOperator viscous_operator = ViscousOperator::nested;
   WallBand viscous_wall_band = WallBand::pairwise;  // of the nested form (docs/decisions.md)
   ViscousStep viscous_step = ViscousStep::explicit_euler;
+  Projection projection = Projection::non_incremental;
   ViscousPreconditioner viscous_preconditioner = ViscousPreconditioner::stiff_block;  // of the implicit step
   int viscous_block_size = 3000;  // the most particles in the stiff block (stiff-block preconditioner)
   double viscous_tolerance = 1e-8;  // relative residual of the implicit viscous solve

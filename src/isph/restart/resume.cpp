@@ -38,8 +38,14 @@ ResumePoint<D> take(const std::filesystem::path& file, const std::filesystem::pa
                                    file.string(), key, there, found->second, case_file.string()));
     here.erase(found);
   }
-  if (const auto d = here.find("domain.dimension"); d != here.end() && d->second == "2")
-    here.erase(d);  // a 2D checkpoint written before the case listed its dimension
+  // A key the checkpoint does not list, at its default, is one added to isph after the checkpoint was
+  // written (domain.dimension, numerics.projection): the run it continues had that default.
+  const auto defaults = model_listing(Model<D>{});
+  std::erase_if(here, [&](const auto& entry) {
+    const auto d = std::find_if(defaults.begin(), defaults.end(),
+                                [&](const auto& k) { return k.first == entry.first; });
+    return d != defaults.end() && d->second == entry.second;
+  });
   if (!here.empty())
     throw InputError(fmt::format("checkpoint '{}' refused: it is from another case: {} has {}, which it has not",
                                  file.string(), case_file.string(), here.begin()->first));

@@ -121,6 +121,7 @@ Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed)
   }
   rhs_.setZero(static_cast<Eigen::Index>(n));
   p_.setZero(static_cast<Eigen::Index>(n));
+  if (model_.numerics.projection == Projection::incremental) pressure_increment_.resize(n);
 }
 
 // The initial velocity of the case's expressions (with [physical]: of x L, divided by U); the bodies take the
@@ -244,6 +245,17 @@ ViscousSolveReport Simulation<D>::predict(double dt) {
   }
   // The viscous load on each body: sum m_j div(tau)_j / (rho_j Re) over its particles.
   bodies_.set_viscous_loads(state_, [&](std::int32_t j) { return (1.0 / (rho[j] * re)) * div_tau[j]; });
+  if (model_.numerics.projection == Projection::incremental) {
+    // The incremental projection's predictor also takes the last step's pressure, at today's positions:
+    // u* -= dt grad p^n / rho (Eq. 18); the PPE then gives only its increment. Its load on the bodies is
+    // that of the pressure, as the correction's.
+    const auto& p = state_.particles.pressure;
+    for_each_particle(n, [&](std::size_t i) {
+      u_new_[i] = u_star_[i];
+      u_star_[i] -= (dt / rho[i]) * gradient(nb, correction_, p, i);
+    });
+    bodies_.add_pressure_loads(state_, u_star_, u_new_, dt);
+  }
   bodies_.project(state_, u_star_, false, state_.time + dt);
   apply_contact(dt);
   return report;
@@ -266,25 +278,32 @@ void Simulation<D>::assemble_pressure(double dt, double& divergence_max) {
   ppe_.assemble(nb, correction_, state_.particles.density, laplacian_eta2(), pinned_);
 }
 
+// The pressure, or with the incremental projection its increment (from no increment: a warm start that a
+// checkpoint need not keep).
 template <int D>
 SolveReport Simulation<D>::solve_pressure() {
-  auto& pressure = state_.particles.pressure;
+  const bool increment = model_.numerics.projection == Projection::incremental;
+  auto& unknown = increment ? pressure_increment_ : state_.particles.pressure;
   ScopedTimer timer(times_.solve);
-  for (std::size_t i = 0; i < pressure.size(); ++i) p_[i] = pressure[i];  // warm start
+  for (std::size_t i = 0; i < unknown.size(); ++i) p_[i] = increment ? 0.0 : unknown[i];  // warm start
   const SolveReport report = solver_->solve(ppe_.matrix(), rhs_, p_);
-  for (std::size_t i = 0; i < pressure.size(); ++i) pressure[i] = p_[i];
+  for (std::size_t i = 0; i < unknown.size(); ++i) unknown[i] = p_[i];
   return report;
 }
 
-// Eq. (16), then the rigid projection.
+// Eq. (16), then the rigid projection; with the incremental projection, by the pressure's increment, which
+// then updates the pressure, p^{n+1} = p^n + phi.
 template <int D>
 void Simulation<D>::correct(double dt) {
   ScopedTimer timer(times_.operators);
   const Neighbourhood<D> nb = neighbourhood();
-  const auto& p = state_.particles;
+  auto& p = state_.particles;
+  const bool increment = model_.numerics.projection == Projection::incremental;
+  const auto& projected = increment ? pressure_increment_ : p.pressure;
   for_each_particle(p.size(), [&](std::size_t i) {
-    u_new_[i] = u_star_[i] - (dt / p.density[i]) * gradient(nb, correction_, p.pressure, i);  // Eq. (16)
+    u_new_[i] = u_star_[i] - (dt / p.density[i]) * gradient(nb, correction_, projected, i);  // Eq. (16)
   });
+  if (increment) for_each_particle(p.size(), [&](std::size_t i) { p.pressure[i] += pressure_increment_[i]; });
   bodies_.add_pressure_loads(state_, u_new_, u_star_, dt);  // and the pressure's load
   bodies_.project(state_, u_new_, true, state_.time + dt);
 }

@@ -113,6 +113,7 @@ class Simulation {
   std::vector<double> viscous_scale_;
   std::vector<double> point_volumes_;  // V_j of every point, after psi (update_phases)
   Vector rhs_, p_;
+  std::vector<double> pressure_increment_;  // the PPE's unknown with the incremental projection
   std::vector<std::int32_t> order_;
   std::vector<double> scratch_scalar_;
   std::vector<Vec<D>> scratch_vector_;
