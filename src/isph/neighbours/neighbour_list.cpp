@@ -24,7 +24,8 @@ void NeighbourList<D>::build(const Points<D>& points, const Kernel<D>& kernel, C
 
   // Pass 1: count neighbours; pass 2: fill.
   resize_for_overwrite(count_, n);
-#pragma omp parallel for schedule(static)
+  std::int32_t longest = 0;  // the longest row: the size of the threads' scratch rows
+#pragma omp parallel for schedule(static) reduction(max : longest)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec<D> xi = x[i];
     std::int32_t c = 0;
@@ -32,6 +33,7 @@ void NeighbourList<D>::build(const Points<D>& points, const Kernel<D>& kernel, C
       for (std::int32_t s = first; s < last; ++s) c += norm2(xi - slot_position[s]) < support2;
     });
     count_[i] = c;
+    longest = std::max(longest, c);
   }
   resize_for_overwrite(offset, n + 1);
   offset[0] = 0;
@@ -41,8 +43,7 @@ void NeighbourList<D>::build(const Points<D>& points, const Kernel<D>& kernel, C
   resize_for_overwrite(W, total);
   resize_for_overwrite(gradient, total);
   row_r2_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-  const auto longest = static_cast<std::size_t>(n > 0 ? *std::max_element(count_.begin(), count_.end()) : 0);
-  for (auto& row : row_r2_) resize_for_overwrite(row, longest);
+  for (auto& row : row_r2_) resize_for_overwrite(row, static_cast<std::size_t>(longest));
 
   kernel.visit([&](const auto& k) {
     // Locals of the lambda, not of build(): clang 14 cannot reach build()'s locals from inside the loop.

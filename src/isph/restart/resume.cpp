@@ -40,10 +40,10 @@ ResumePoint<D> take(const std::filesystem::path& file, const std::filesystem::pa
   }
   // A key the checkpoint does not list, at its default, is one added to isph after the checkpoint was
   // written (domain.dimension, numerics.projection): the run it continues had that default.
-  const auto defaults = model_listing(Model<D>{});
+  const auto listing = model_listing(Model<D>{});
+  const std::map<std::string, std::string> defaults(listing.begin(), listing.end());
   std::erase_if(here, [&](const auto& entry) {
-    const auto d = std::find_if(defaults.begin(), defaults.end(),
-                                [&](const auto& k) { return k.first == entry.first; });
+    const auto d = defaults.find(entry.first);
     return d != defaults.end() && d->second == entry.second;
   });
   if (!here.empty())

@@ -249,12 +249,8 @@ ViscousSolveReport Simulation<D>::predict(double dt) {
     // The incremental projection's predictor also takes the last step's pressure, at today's positions:
     // u* -= dt grad p^n / rho (Eq. 18); the PPE then gives only its increment. Its load on the bodies is
     // that of the pressure, as the correction's.
-    const auto& p = state_.particles.pressure;
-    for_each_particle(n, [&](std::size_t i) {
-      u_new_[i] = u_star_[i];
-      u_star_[i] -= (dt / rho[i]) * gradient(nb, correction_, p, i);
-    });
-    bodies_.add_pressure_loads(state_, u_star_, u_new_, dt);
+    u_star_.swap(u_new_);
+    apply_pressure(state_.particles.pressure, u_new_, u_star_, dt);
   }
   bodies_.project(state_, u_star_, false, state_.time + dt);
   apply_contact(dt);
@@ -285,10 +281,25 @@ SolveReport Simulation<D>::solve_pressure() {
   const bool increment = model_.numerics.projection == Projection::incremental;
   auto& unknown = increment ? pressure_increment_ : state_.particles.pressure;
   ScopedTimer timer(times_.solve);
-  for (std::size_t i = 0; i < unknown.size(); ++i) p_[i] = increment ? 0.0 : unknown[i];  // warm start
+  if (increment)
+    p_.setZero();
+  else
+    for (std::size_t i = 0; i < unknown.size(); ++i) p_[i] = unknown[i];  // warm start
   const SolveReport report = solver_->solve(ppe_.matrix(), rhs_, p_);
   for (std::size_t i = 0; i < unknown.size(); ++i) unknown[i] = p_[i];
   return report;
+}
+
+// Eq. (16) with the field f: after = before - dt grad f / rho, and its load on the bodies.
+template <int D>
+void Simulation<D>::apply_pressure(const std::vector<double>& f, const std::vector<Vec<D>>& before,
+                                   std::vector<Vec<D>>& after, double dt) {
+  const Neighbourhood<D> nb = neighbourhood();
+  const auto& rho = state_.particles.density;
+  for_each_particle(after.size(), [&](std::size_t i) {
+    after[i] = before[i] - (dt / rho[i]) * gradient(nb, correction_, f, i);  // Eq. (16)
+  });
+  bodies_.add_pressure_loads(state_, after, before, dt);
 }
 
 // Eq. (16), then the rigid projection; with the incremental projection, by the pressure's increment, which
@@ -296,15 +307,10 @@ SolveReport Simulation<D>::solve_pressure() {
 template <int D>
 void Simulation<D>::correct(double dt) {
   ScopedTimer timer(times_.operators);
-  const Neighbourhood<D> nb = neighbourhood();
   auto& p = state_.particles;
   const bool increment = model_.numerics.projection == Projection::incremental;
-  const auto& projected = increment ? pressure_increment_ : p.pressure;
-  for_each_particle(p.size(), [&](std::size_t i) {
-    u_new_[i] = u_star_[i] - (dt / p.density[i]) * gradient(nb, correction_, projected, i);  // Eq. (16)
-  });
+  apply_pressure(increment ? pressure_increment_ : p.pressure, u_star_, u_new_, dt);
   if (increment) for_each_particle(p.size(), [&](std::size_t i) { p.pressure[i] += pressure_increment_[i]; });
-  bodies_.add_pressure_loads(state_, u_new_, u_star_, dt);  // and the pressure's load
   bodies_.project(state_, u_new_, true, state_.time + dt);
 }
 

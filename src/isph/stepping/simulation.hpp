@@ -65,6 +65,8 @@ class Simulation {
   ViscousSolveReport predict(double dt);  // the report of the implicit viscous solve, if there is one
   void assemble_pressure(double dt, double& divergence_max);
   SolveReport solve_pressure();
+  void apply_pressure(const std::vector<double>& f, const std::vector<Vec<D>>& before, std::vector<Vec<D>>& after,
+                      double dt);
   void correct(double dt);
   std::int64_t move(double dt);
   // The body phases within them (stepping/body_system.hpp), public for the benchmark of many bodies.
