@@ -19,7 +19,7 @@ constexpr double bench_dt = 0.05;
 enum class Scene { c100, c100a_stiff_block, c100a_jacobi, c100a_amg };
 
 // The start of each resolution and scene: two steps after release.
-const Start& start(int resolution, Scene kind) {
+const Start<2>& start(int resolution, Scene kind) {
   return cached_start(std::pair{resolution, kind}, 2, [resolution, kind] {
     isph::Model<2> c;
     c.name = "bench";
@@ -42,7 +42,7 @@ const Start& start(int resolution, Scene kind) {
 // A simulation of the scene at the benchmark's resolution in the middle of its third step, with every
 // phase's inputs in place: neighbours, phases, the predictor and the pressure system.
 std::unique_ptr<Simulation> scene(const benchmark::State& state, Scene kind = Scene::c100) {
-  const Start& s = start(static_cast<int>(state.range(0)), kind);
+  const Start<2>& s = start(static_cast<int>(state.range(0)), kind);
   auto sim = std::make_unique<Simulation>(s.model, s.state);
   sim->find_neighbours();
   sim->update_phases();

@@ -7,7 +7,7 @@
   ranks.csv     hypre's own solve of the PPE on one and on two MPI ranks (build/isph_two_rank_solve)
   run.json      the whole-run benchmark: C100 at d/dx = 18 from t = 0 to 40 (its summary.json)
   bodies.json   Google Benchmark output of build/isph_bench_bodies: the body phases at 1-1,000 bodies in a
-                250k-particle box, beside the whole step
+                250k-particle box, and at 1-100 spheres in a 262k-particle cube, beside the whole step
   checkpoint.txt  build/isph_bench_checkpoint: a checkpoint's size, write and read time at d/dx = 18 and 72
   scaling_3d.csv  build/isph_bench_3d: the whole step in 3D (the ABC flow in a periodic cube) at 40^3, 80^3
                 and 100^3 particles (64k, 512k, 1M), one process each: time per step and peak memory
@@ -82,22 +82,31 @@ def checkpoint_cost(sizes):
 
 
 def bodies_table(results):
-    """Rows of ms per call of each body phase and of the whole step, by body count, and the phases' share."""
-    ms = {}
+    """Rows of ms per call of each body phase and of the whole step, by body count, and the phases' share: one
+    table for the disks (2D) and one for the spheres (3D, the benchmarks named with "3d")."""
+    ms = {2: {}, 3: {}}
     for b in results:
         name, _, arg = b["name"].partition("/bodies:")
-        ms.setdefault(int(arg.split("/")[0]), {})[name.replace("BM_", "")] = b["real_time"]
+        dimension = 3 if name.endswith("3d") else 2
+        phase = name.replace("BM_", "").removesuffix("3d")
+        ms[dimension].setdefault(int(arg.split("/")[0]), {})[phase] = b["real_time"]
     phases = ["RigidProjection", "Contact", "OverlapCheck", "BodyUpdate"]
-    lines = ["## Body phases (ms per call, real time; 250k particles, disks 1.5 dx apart)", "",
-             "| bodies | " + " | ".join(phases) + " | whole step | body phases / step |",
-             "|---|" + "---|" * (len(phases) + 2)]
-    for n in sorted(ms):
-        row = ms[n]
-        # Per step the projection runs twice (after the predictor and after the correction).
-        per_step = 2 * row["RigidProjection"] + row["Contact"] + row["OverlapCheck"] + row["BodyUpdate"]
-        lines.append(f"| {n} | " + " | ".join(f"{row[p]:.3f}" for p in phases) +
-                     f" | {row['WholeStep']:.0f} | {100 * per_step / row['WholeStep']:.1f} % |")
-    return lines
+    scenes = {2: "250k particles, disks 1.5 dx apart", 3: "3D: 262k particles, spheres 1.5 dx apart"}
+    lines = []
+    for dimension in (2, 3):
+        if not ms[dimension]:
+            continue
+        lines += [f"## Body phases (ms per call, real time; {scenes[dimension]})", "",
+                  "| bodies | " + " | ".join(phases) + " | whole step | body phases / step |",
+                  "|---|" + "---|" * (len(phases) + 2)]
+        for n in sorted(ms[dimension]):
+            row = ms[dimension][n]
+            # Per step the projection runs twice (after the predictor and after the correction).
+            per_step = 2 * row["RigidProjection"] + row["Contact"] + row["OverlapCheck"] + row["BodyUpdate"]
+            lines.append(f"| {n} | " + " | ".join(f"{row[p]:.3f}" for p in phases) +
+                         f" | {row['WholeStep']:.0f} | {100 * per_step / row['WholeStep']:.1f} % |")
+        lines.append("")
+    return lines[:-1]
 
 
 def peak_of(pids):
