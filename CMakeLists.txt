@@ -39,6 +39,8 @@ if(ISPH_FUZZ)
 endif()
 
 file(GLOB_RECURSE ISPH_SOURCES CONFIGURE_DEPENDS src/isph/*.cpp)
+# The particles over MPI ranks need MPI and Zoltan: their own library below, so that isph_core builds without.
+list(FILTER ISPH_SOURCES EXCLUDE REGEX "/src/isph/distribution/")
 add_library(isph_core STATIC ${ISPH_SOURCES})
 target_include_directories(isph_core PUBLIC src)
 target_link_libraries(isph_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus fmt::fmt OpenMP::OpenMP_CXX
@@ -63,6 +65,20 @@ if(HYPRE_LIBRARY AND HYPRE_INCLUDE_DIR AND MPI_CXX_FOUND)
   set_target_properties(isph_pressure_worker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 else()
   message(STATUS "isph: hypre not found; numerics.ppe_solver = \"bicgstab-amg\" is unavailable")
+endif()
+
+# The particles over MPI ranks (issue 26): Zoltan's partitions, migration and halos (src/isph/distribution/).
+# Optional, and not yet used by the solver; built where MPI and Debian's Zoltan (libtrilinos-zoltan-dev) are.
+find_path(ZOLTAN_INCLUDE_DIR zoltan.h PATH_SUFFIXES trilinos)
+find_library(ZOLTAN_LIBRARY NAMES trilinos_zoltan zoltan)
+if(MPI_CXX_FOUND AND ZOLTAN_INCLUDE_DIR AND ZOLTAN_LIBRARY AND NOT ISPH_FUZZ)
+  message(STATUS "isph: Zoltan found: ${ZOLTAN_LIBRARY}")
+  file(GLOB ISPH_DISTRIBUTED_SOURCES CONFIGURE_DEPENDS src/isph/distribution/*.cpp)
+  add_library(isph_distributed STATIC ${ISPH_DISTRIBUTED_SOURCES})
+  target_include_directories(isph_distributed SYSTEM PRIVATE ${ZOLTAN_INCLUDE_DIR})
+  target_link_libraries(isph_distributed PUBLIC isph_core MPI::MPI_CXX PRIVATE ${ZOLTAN_LIBRARY})
+else()
+  message(STATUS "isph: MPI or Zoltan not found; the distribution layer (isph_distributed) is not built")
 endif()
 
 add_executable(isph src/app/main.cpp)

@@ -18,6 +18,25 @@ endfunction()
 isph_test_dir(unit unit)
 isph_test_dir(runs run)
 
+# tests/mpi/test_*.cpp: the distribution layer on 2 and 3 MPI ranks (label "mpi"), each file its own main
+# (MPI_Init, GoogleTest, MPI_Finalize); built where isph_distributed is (MPI and Zoltan found).
+if(TARGET isph_distributed)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/test_*.cpp)
+  foreach(source ${sources})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE isph_distributed GTest::gtest)
+    foreach(ranks 2 3)
+      add_test(NAME ${name}.np${ranks}
+               COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${MPIEXEC_PREFLAGS}
+                       $<TARGET_FILE:${name}> ${MPIEXEC_POSTFLAGS})
+      # One thread a rank; Open MPI refuses root (containers, CI) without the two variables.
+      set_tests_properties(${name}.np${ranks} PROPERTIES LABELS mpi PROCESSORS ${ranks} TIMEOUT 300
+                           ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+    endforeach()
+  endforeach()
+endif()
+
 # The verification tooling (tools/verify.py, `make verify`) on synthetic output: its VTU reader, the exact
 # solutions, each check passing exact data and failing perturbed data. Needs Debian's python3-numpy and
 # python3-matplotlib, which tools/install-deps.sh installs.
