@@ -53,18 +53,34 @@ Domain<D> box() {
   domain.sides[low_side(periodic)].kind = domain.sides[high_side(periodic)].kind = SideKind::periodic;
   return domain;
 }
+// The cloud: uniform random points, or a lattice (many equal coordinates for RCB's cuts, and many pairs at
+// exactly the radius, which the halo's strict rule leaves out on both sides of the comparison).
+enum class Cloud { random, lattice };
 template <int D>
-constexpr std::int32_t cloud_size = D == 2 ? 3000 : 4000;
+constexpr double spacing = D == 2 ? 1.0 / 39 : 1.0 / 16;  // 78 x 39 = 3,042 and 16 x 24 x 12 = 4,608 points
+// The halo's radius, about a quintic kernel's support: three spacings (exactly, on the lattice).
 template <int D>
-constexpr double support = D == 2 ? 0.08 : 0.2;  // about three spacings, a quintic kernel's support
+double support(Cloud kind) {
+  return kind == Cloud::lattice ? 3.0 * spacing<D> : (D == 2 ? 0.08 : 0.2);
+}
 
-// The same random cloud on every rank: position of particle id.
+// The same cloud on every rank: position of particle id.
 template <int D>
-std::vector<Vec<D>> cloud(const Domain<D>& domain) {
-  std::mt19937 random(26);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<Vec<D>> points(cloud_size<D>);
-  for (auto& p : points) p = make_vec<D>([&](int k) { return unit(random) * domain.length(k); });
+std::vector<Vec<D>> cloud(const Domain<D>& domain, Cloud kind) {
+  std::vector<Vec<D>> points;
+  if (kind == Cloud::random) {
+    std::mt19937 random(26);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    points.resize(D == 2 ? 3000 : 4000);
+    for (auto& p : points) p = make_vec<D>([&](int k) { return unit(random) * domain.length(k); });
+    return points;
+  }
+  const auto n = make_vec<D>([&](int k) { return std::round(domain.length(k) / spacing<D>); });
+  std::array<int, 3> i{};
+  for (i[2] = 0; i[2] < (D == 3 ? n[D - 1] : 1); ++i[2])
+    for (i[1] = 0; i[1] < n[1]; ++i[1])
+      for (i[0] = 0; i[0] < n[0]; ++i[0])
+        points.push_back(make_vec<D>([&](int k) { return (i[k] + 0.5) * spacing<D>; }));
   return points;
 }
 
@@ -135,12 +151,15 @@ long long wrong_fields(ParticleSet<D>& particles, const std::vector<Vec<D>>& poi
 template <int D>
 struct Distributed {
   Domain<D> domain = box<D>();
-  std::vector<Vec<D>> points = cloud(domain);
-  ParticleSet<D> particles = initial_share(points);
+  Cloud kind;
+  std::vector<Vec<D>> points;
+  ParticleSet<D> particles;
   std::vector<int> owner;
   double planned_imbalance = 0.0;
+  std::int32_t size() const { return static_cast<std::int32_t>(points.size()); }  // N, over all ranks
 
-  explicit Distributed(PartitionMethod method = PartitionMethod::rcb) {
+  Distributed(Cloud kind_, PartitionMethod method = PartitionMethod::rcb)
+      : kind(kind_), points(cloud(domain, kind)), particles(initial_share(points)) {
     Partitioner<D> partitioner(MPI_COMM_WORLD, method);
     partitioner.assign(particles.position, owner);
     planned_imbalance = imbalance(owner, MPI_COMM_WORLD);
@@ -179,6 +198,37 @@ struct Everything {
   }
 };
 
+// The volume of the box.
+template <int D>
+double box_volume(const Domain<D>& domain) {
+  double v = 1.0;
+  for (int k = 0; k < D; ++k) v *= domain.length(k);
+  return v;
+}
+// The volume in which the bounding boxes of two ranks' particles overlap, summed over the pairs of ranks.
+template <int D>
+double overlap_of_boxes(const std::vector<Vec<D>>& positions) {
+  std::array<double, 2 * D> box;
+  for (int k = 0; k < D; ++k) {
+    box[k] = 1e300;
+    box[D + k] = -1e300;
+    for (const Vec<D>& p : positions)
+      box[k] = std::min(box[k], p[k]), box[D + k] = std::max(box[D + k], p[k]);
+  }
+  std::vector<double> boxes(2 * D * ranks_of());
+  MPI_Allgather(box.data(), 2 * D, MPI_DOUBLE, boxes.data(), 2 * D, MPI_DOUBLE, MPI_COMM_WORLD);
+  double overlap = 0.0;
+  for (int a = 0; a < ranks_of(); ++a)
+    for (int b = a + 1; b < ranks_of(); ++b) {
+      double v = 1.0;
+      for (int k = 0; k < D; ++k)
+        v *= std::max(0.0, std::min(boxes[2 * D * a + D + k], boxes[2 * D * b + D + k]) -
+                               std::max(boxes[2 * D * a + k], boxes[2 * D * b + k]));
+      overlap += v;
+    }
+  return overlap;
+}
+
 template <class T>
 class Distribution : public ::testing::Test {};
 using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
@@ -186,111 +236,129 @@ TYPED_TEST_SUITE(Distribution, Dimensions);
 
 TYPED_TEST(Distribution, PartsAreBalancedAndHoldEveryParticle) {
   constexpr int D = TypeParam::value;
-  for (const auto& method : partition_method_names) {
-    SCOPED_TRACE(method.name);
-    Distributed<D> run(method.value);
-    long long outside = 0;  // owners that are no rank
-    for (const int r : run.owner) outside += r < 0 || r >= ranks_of();
-    EXPECT_EQ(sum_over_ranks(outside), 0);
-    EXPECT_LT(run.planned_imbalance, 0.03);  // the parts as planned
-    const double held = imbalance(run.particles.size(), MPI_COMM_WORLD);
-    EXPECT_DOUBLE_EQ(held, run.planned_imbalance);  // and as held after the migration
-    EXPECT_EQ(sum_over_ranks(static_cast<long long>(run.particles.size())), cloud_size<D>);
-  }
+  for (const Cloud kind : {Cloud::random, Cloud::lattice})
+    for (const auto& method : partition_method_names) {
+      SCOPED_TRACE(kind == Cloud::random ? "random" : "lattice");
+      SCOPED_TRACE(method.name);
+      Distributed<D> run(kind, method.value);
+      long long outside = 0;  // owners that are no rank
+      for (const int r : run.owner) outside += r < 0 || r >= ranks_of();
+      EXPECT_EQ(sum_over_ranks(outside), 0);
+      EXPECT_LT(run.planned_imbalance, 0.03);  // the parts as planned
+      const double held = imbalance(run.particles.size(), MPI_COMM_WORLD);
+      EXPECT_DOUBLE_EQ(held, run.planned_imbalance);  // and as held after the migration
+      EXPECT_EQ(sum_over_ranks(static_cast<long long>(run.particles.size())), run.size());
+      // The parts are compact: RCB's are boxes, whose bounding boxes overlap in no volume; the Hilbert
+      // curve's runs are not boxes (their boxes overlap by 8-49 % of the volume here), but unlike particles
+      // dealt out at random (about the whole volume for each pair of ranks) they overlap in well under the
+      // volume.
+      const double overlap = overlap_of_boxes(run.particles.position), volume = box_volume(run.domain);
+      EXPECT_LT(overlap, (method.value == PartitionMethod::rcb ? 1e-9 : 0.75) * volume);
+    }
 }
 
 TYPED_TEST(Distribution, MigrationLosesAndDuplicatesNothing) {
   constexpr int D = TypeParam::value;
-  Distributed<D> run;
-  // All ids on rank 0 are 0..N-1, each once.
-  const Everything<D> all(run.particles);
-  if (rank_of() == 0) {
-    std::vector<std::int32_t> ids = all.id, expected(cloud_size<D>);
-    std::sort(ids.begin(), ids.end());
-    std::iota(expected.begin(), expected.end(), 0);
-    EXPECT_EQ(ids, expected);
+  for (const Cloud kind : {Cloud::random, Cloud::lattice}) {
+    SCOPED_TRACE(kind == Cloud::random ? "random" : "lattice");
+    Distributed<D> run(kind);
+    // All ids on rank 0 are 0..N-1, each once.
+    const Everything<D> all(run.particles);
+    if (rank_of() == 0) {
+      std::vector<std::int32_t> ids = all.id, expected(run.size());
+      std::sort(ids.begin(), ids.end());
+      std::iota(expected.begin(), expected.end(), 0);
+      EXPECT_EQ(ids, expected);
+    }
+    // Each particle holds the fields of its id and sits on the rank the partition chose for it.
+    EXPECT_EQ(sum_over_ranks(wrong_fields(run.particles, run.points)), 0);
+    std::vector<int> owner_of(run.size(), -1), owner_by_id(run.size(), -1);  // the partition's, by id
+    const ParticleSet<D> start = initial_share(run.points);
+    for (std::size_t i = 0; i < start.size(); ++i) owner_of[start.id[i]] = run.owner[i];
+    MPI_Allreduce(owner_of.data(), owner_by_id.data(), run.size(), MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    long long elsewhere = 0;
+    for (const std::int32_t id : run.particles.id) elsewhere += owner_by_id[id] != rank_of();
+    EXPECT_EQ(sum_over_ranks(elsewhere), 0);
   }
-  // Each particle holds the fields of its id and sits on the rank the partition chose for it.
-  EXPECT_EQ(sum_over_ranks(wrong_fields(run.particles, run.points)), 0);
-  std::vector<int> owner_of(cloud_size<D>, -1), owner_by_id(cloud_size<D>, -1);  // the partition's, by id
-  const ParticleSet<D> start = initial_share(run.points);
-  for (std::size_t i = 0; i < start.size(); ++i) owner_of[start.id[i]] = run.owner[i];
-  MPI_Allreduce(owner_of.data(), owner_by_id.data(), cloud_size<D>, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  long long elsewhere = 0;
-  for (const std::int32_t id : run.particles.id) elsewhere += owner_by_id[id] != rank_of();
-  EXPECT_EQ(sum_over_ranks(elsewhere), 0);
 }
 
 TYPED_TEST(Distribution, HaloIsExactlyTheParticlesWithinTheRadius) {
   constexpr int D = TypeParam::value;
-  Distributed<D> run;
-  Halo<D> halo;
-  halo.build(run.particles, run.domain, support<D>, MPI_COMM_WORLD);
-  // The brute force: every particle of another rank within the radius of one of this rank's, by separation;
-  // those found through a periodic side alone counted apart.
-  const Everything<D> all(run.particles);
-  const double r2 = support<D> * support<D>;
-  std::vector<std::int32_t> expected;
-  long long across = 0;
-  for (std::size_t j = 0; j < all.id.size(); ++j) {
-    if (all.rank[j] == rank_of()) continue;
-    bool within = false, direct = false;
-    for (const Vec<D>& own : run.particles.position) {
-      within = within || norm2(run.domain.separation(all.position[j], own)) < r2;
-      direct = direct || norm2(all.position[j] - own) < r2;
+  for (const Cloud kind : {Cloud::random, Cloud::lattice}) {
+    SCOPED_TRACE(kind == Cloud::random ? "random" : "lattice");
+    Distributed<D> run(kind);
+    Halo<D> halo;
+    halo.build(run.particles, run.domain, support<D>(run.kind), MPI_COMM_WORLD);
+    // The brute force: every particle of another rank within the radius of one of this rank's, by separation;
+    // those found through a periodic side alone counted apart.
+    const Everything<D> all(run.particles);
+    const double r2 = support<D>(run.kind) * support<D>(run.kind);
+    std::vector<std::int32_t> expected;
+    long long across = 0;
+    for (std::size_t j = 0; j < all.id.size(); ++j) {
+      if (all.rank[j] == rank_of()) continue;
+      bool within = false, direct = false;
+      for (const Vec<D>& own : run.particles.position) {
+        within = within || norm2(run.domain.separation(all.position[j], own)) < r2;
+        direct = direct || norm2(all.position[j] - own) < r2;
+      }
+      if (within) expected.push_back(all.id[j]);
+      across += within && !direct;
     }
-    if (within) expected.push_back(all.id[j]);
-    across += within && !direct;
+    std::vector<std::int32_t> found = halo.particles().id;
+    std::sort(expected.begin(), expected.end());
+    std::sort(found.begin(), found.end());
+    std::vector<std::int32_t> differ;
+    std::set_symmetric_difference(found.begin(), found.end(), expected.begin(), expected.end(),
+                                  std::back_inserter(differ));
+    EXPECT_EQ(sum_over_ranks(static_cast<long long>(differ.size())), 0);
+    EXPECT_EQ(sum_over_ranks(static_cast<long long>(found.size())), sum_over_ranks(expected.size()));
+    EXPECT_GT(sum_over_ranks(across), 0);  // the periodic side was crossed
+    // Every copy carries its particle's fields and sits in its owner's group.
+    ParticleSet<D> copies = halo.particles();
+    EXPECT_EQ(sum_over_ranks(wrong_fields(copies, run.points)), 0);
+    std::vector<int> owner_by_id(run.size());
+    for (std::size_t j = 0; j < all.id.size(); ++j) owner_by_id[all.id[j]] = all.rank[j];
+    long long misplaced = 0;
+    for (int r = 0; r < ranks_of(); ++r)
+      for (int k = halo.plan().recv_offset[r]; k < halo.plan().recv_offset[r] + halo.plan().recv_count[r];
+           ++k)
+        misplaced += owner_by_id[copies.id[k]] != r;
+    EXPECT_EQ(sum_over_ranks(misplaced), 0);
   }
-  std::vector<std::int32_t> found = halo.particles().id;
-  std::sort(expected.begin(), expected.end());
-  std::sort(found.begin(), found.end());
-  std::vector<std::int32_t> differ;
-  std::set_symmetric_difference(found.begin(), found.end(), expected.begin(), expected.end(),
-                                std::back_inserter(differ));
-  EXPECT_EQ(sum_over_ranks(static_cast<long long>(differ.size())), 0);
-  EXPECT_EQ(sum_over_ranks(static_cast<long long>(found.size())), sum_over_ranks(expected.size()));
-  EXPECT_GT(sum_over_ranks(across), 0);  // the periodic side was crossed
-  // Every copy carries its particle's fields and sits in its owner's group.
-  ParticleSet<D> copies = halo.particles();
-  EXPECT_EQ(sum_over_ranks(wrong_fields(copies, run.points)), 0);
-  std::vector<int> owner_by_id(cloud_size<D>);
-  for (std::size_t j = 0; j < all.id.size(); ++j) owner_by_id[all.id[j]] = all.rank[j];
-  long long misplaced = 0;
-  for (int r = 0; r < ranks_of(); ++r)
-    for (int k = halo.plan().recv_offset[r]; k < halo.plan().recv_offset[r] + halo.plan().recv_count[r]; ++k)
-      misplaced += owner_by_id[copies.id[k]] != r;
-  EXPECT_EQ(sum_over_ranks(misplaced), 0);
 }
 
 TYPED_TEST(Distribution, HaloRefreshCarriesChangedFields) {
   constexpr int D = TypeParam::value;
-  Distributed<D> run;
-  Halo<D> halo;
-  halo.build(run.particles, run.domain, support<D>, MPI_COMM_WORLD);
-  // The owners change pressure and velocity, and density, which is not refreshed.
-  auto pressure_of = [](std::int32_t id) { return -2.0 * id; };
-  auto velocity_of = [](std::int32_t id) { return filled<D>(0.5 * id); };
-  for (std::size_t i = 0; i < run.particles.size(); ++i) {
-    run.particles.pressure[i] = pressure_of(run.particles.id[i]);
-    run.particles.velocity[i] = velocity_of(run.particles.id[i]);
-    run.particles.density[i] = -1.0;
+  for (const Cloud kind : {Cloud::random, Cloud::lattice}) {
+    SCOPED_TRACE(kind == Cloud::random ? "random" : "lattice");
+    Distributed<D> run(kind);
+    Halo<D> halo;
+    halo.build(run.particles, run.domain, support<D>(run.kind), MPI_COMM_WORLD);
+    // The owners change pressure and velocity, and density, which is not refreshed.
+    auto pressure_of = [](std::int32_t id) { return -2.0 * id; };
+    auto velocity_of = [](std::int32_t id) { return filled<D>(0.5 * id); };
+    for (std::size_t i = 0; i < run.particles.size(); ++i) {
+      run.particles.pressure[i] = pressure_of(run.particles.id[i]);
+      run.particles.velocity[i] = velocity_of(run.particles.id[i]);
+      run.particles.density[i] = -1.0;
+    }
+    const std::array<std::string_view, 2> fields{"pressure", "velocity"};
+    halo.refresh(run.particles, fields, MPI_COMM_WORLD);
+    const ParticleSet<D>& copies = halo.particles();
+    long long stale = 0, touched = 0;
+    for (std::size_t k = 0; k < copies.size(); ++k) {
+      stale += copies.pressure[k] != pressure_of(copies.id[k]);
+      stale += !same(copies.velocity[k], velocity_of(copies.id[k]));
+      touched += copies.density[k] == -1.0;
+    }
+    EXPECT_GT(sum_over_ranks(static_cast<long long>(copies.size())), 0);
+    EXPECT_EQ(sum_over_ranks(stale), 0);
+    EXPECT_EQ(sum_over_ranks(touched), 0);
+    // A name that is no field is refused on every rank before anything is sent.
+    const std::array<std::string_view, 1> unknown{"presure"};
+    EXPECT_THROW(halo.refresh(run.particles, unknown, MPI_COMM_WORLD), std::invalid_argument);
   }
-  const std::array<std::string_view, 2> fields{"pressure", "velocity"};
-  halo.refresh(run.particles, fields, MPI_COMM_WORLD);
-  const ParticleSet<D>& copies = halo.particles();
-  long long stale = 0, touched = 0;
-  for (std::size_t k = 0; k < copies.size(); ++k) {
-    stale += copies.pressure[k] != pressure_of(copies.id[k]);
-    stale += !same(copies.velocity[k], velocity_of(copies.id[k]));
-    touched += copies.density[k] == -1.0;
-  }
-  EXPECT_GT(sum_over_ranks(static_cast<long long>(copies.size())), 0);
-  EXPECT_EQ(sum_over_ranks(stale), 0);
-  EXPECT_EQ(sum_over_ranks(touched), 0);
-  // A name that is no field is refused on every rank before anything is sent.
-  const std::array<std::string_view, 1> unknown{"presure"};
-  EXPECT_THROW(halo.refresh(run.particles, unknown, MPI_COMM_WORLD), std::invalid_argument);
 }
 
 }  // namespace
