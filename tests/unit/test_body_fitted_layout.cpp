@@ -51,7 +51,7 @@ double wall_distance(const Domain<2>& d, Vec2 p) {
 Statistics measure(const Domain<2>& domain, const std::vector<PlacedShape>& bodies, const std::vector<Vec2>& x) {
   Statistics s{
       std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), 0.0, {}, x.size()};
-  PointHash hash({0.0, 0.0}, {domain.width, domain.height}, domain, kKernel.support());
+  PointHash<2> hash({0.0, 0.0}, {domain.width, domain.height}, domain, kKernel.support());
   for (const Vec2 p : x) hash.add(p);
   const double bulk = bulk_psi();
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -158,7 +158,7 @@ TEST(BodyFittedLayout, BodyAcrossAPeriodicSeam) {
 
 // The largest distance from the mirror image of a point (about x = mirror_x) to the nearest point, up to dx.
 double mirror_mismatch(const std::vector<Vec2>& x, double mirror_x) {
-  PointHash hash({-1.0, -1.0}, {2.0 * mirror_x + 1.0, 10.0}, Domain<2>{}, kDx);
+  PointHash<2> hash({-1.0, -1.0}, {2.0 * mirror_x + 1.0, 10.0}, Domain<2>{}, kDx);
   for (const Vec2 p : x) hash.add(p);
   double worst = 0.0;
   for (const Vec2 p : x) {

@@ -46,19 +46,19 @@ class Candidates {
  public:
   Candidates(const Domain<2>& domain, double dx)
       : domain_(domain), dx_(dx), taken_({0.0, 0.0}, {domain.width, domain.height}, domain, dx) {}
-  bool take(PackedPoint p, double spacing) {
+  bool take(PackedPoint<2> p, double spacing) {
     if (!clear_of_walls(domain_, dx_, p.at) || !taken_.clear(p.at, spacing * dx_)) return false;
     taken_.add(p.at);
     points_.push_back(p);
     return true;
   }
-  std::vector<PackedPoint>& points() { return points_; }
+  std::vector<PackedPoint<2>>& points() { return points_; }
 
  private:
   const Domain<2>& domain_;
   double dx_;
-  PointHash taken_;
-  std::vector<PackedPoint> points_;
+  PointHash<2> taken_;
+  std::vector<PackedPoint<2>> points_;
 };
 
 }  // namespace

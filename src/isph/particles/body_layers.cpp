@@ -36,7 +36,7 @@ std::vector<Vec2> level_points(const DistanceField& field, double level, double 
     for (std::size_t k = 0; k < points.size(); ++k) samples.push_back({points[k], c, k, points.size()});
   }
   const double r = field.shape().bounding_radius() + std::abs(level) + dx;
-  PointHash hash({-r, -r}, {r, r}, Domain<2>{}, keep_spacing * dx);
+  PointHash<2> hash({-r, -r}, {r, r}, Domain<2>{}, keep_spacing * dx);
   for (const auto& s : samples) hash.add(s.at);
   std::vector<Vec2> out;
   for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -56,7 +56,7 @@ std::vector<Vec2> level_points(const DistanceField& field, double level, double 
 // (which the packing cannot move apart).
 std::vector<Vec2> core_nodes(const Shape& shape, double dx, const std::vector<Vec2>& held) {
   const double r = shape.bounding_radius() + dx;
-  PointHash held_hash({-r, -r}, {r, r}, Domain<2>{}, keep_spacing * dx);
+  PointHash<2> held_hash({-r, -r}, {r, r}, Domain<2>{}, keep_spacing * dx);
   for (const Vec2 p : held) held_hash.add(p);
   std::vector<Vec2> nodes;
   for (const Vec2 n : DistanceField(shape, core_cell * dx, dx).nodes_below(-core_start * dx))
@@ -68,8 +68,8 @@ std::vector<Vec2> core_nodes(const Shape& shape, double dx, const std::vector<Ve
 // point placed (by a lazy max-heap of the gaps). `mirrored` (a shape symmetric about its axis x = 0): a node
 // off the axis is placed with its mirror image or not at all, and none nearer than pair_spacing to a point
 // placed. Returns how many points it could not place.
-long fill_core(const Shape& shape, double dx, const std::vector<Vec2>& nodes, bool mirrored, PointHash& kept,
-               std::vector<DeepPoint>& deep) {
+long fill_core(const Shape& shape, double dx, const std::vector<Vec2>& nodes, bool mirrored,
+               PointHash<2>& kept, std::vector<DeepPoint>& deep) {
   long count = std::lround(shape.area() / (dx * dx) - static_cast<double>(kept.size()));
   if (count <= 0) return 0;
   const double r = shape.bounding_radius() + dx, cap = core_cap * dx, cell = core_cell * dx;
@@ -78,7 +78,7 @@ long fill_core(const Shape& shape, double dx, const std::vector<Vec2>& nodes, bo
   std::map<std::pair<long, long>, std::size_t> node_at;
   if (mirrored)
     for (std::size_t j = 0; j < nodes.size(); ++j) node_at[grid_key(nodes[j])] = j;
-  PointHash near({-r, -r}, {r, r}, Domain<2>{}, cap);
+  PointHash<2> near({-r, -r}, {r, r}, Domain<2>{}, cap);
   for (const Vec2 n : nodes) near.add(n);
   std::vector<double> gap(nodes.size(), cap);
   for (std::size_t k = 0; k < kept.size(); ++k)
@@ -118,7 +118,7 @@ BodyLayers body_layers(const Shape& shape, double dx, int outer_count) {
   const DistanceField field(shape, grid_cell * dx, (outer_count + 1) * dx);
   const double r = shape.bounding_radius() + (outer_count + 1) * dx;
   BodyLayers layers;
-  PointHash kept({-r, -r}, {r, r}, Domain<2>{}, core_cap * dx);
+  PointHash<2> kept({-r, -r}, {r, r}, Domain<2>{}, core_cap * dx);
   const double depth = field.deepest();
   for (int m = 1; depth >= (m - 1e-9) * dx; ++m)
     for (const Vec2 p : level_points(field, -(m - 0.5) * dx, dx)) {
@@ -136,7 +136,7 @@ BodyLayers body_layers(const Shape& shape, double dx, int outer_count) {
   const std::vector<Vec2> nodes = core_nodes(shape, dx, layers.held);
   bool filled = false;
   if (field.mirror_symmetric()) {
-    PointHash kept_mirrored = kept;
+    PointHash<2> kept_mirrored = kept;
     std::vector<DeepPoint> deep_mirrored = layers.deep;
     filled = fill_core(shape, dx, nodes, true, kept_mirrored, deep_mirrored) == 0;
     if (filled) layers.deep = std::move(deep_mirrored);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 
 #include "isph/boundaries/points.hpp"
 #include "isph/boundaries/walls.hpp"
@@ -21,12 +23,13 @@ constexpr double most_step = 0.1;   // in dx: the longest step of one iteration
 
 // The points a step sees, their images through the sides of the box (each one sign * parent + offset, so
 // that it follows its parent), and for the first `rows` points their neighbours within support + skin.
+template <int D>
 class Cloud {
  public:
-  Cloud(const Domain<2>& domain, double reach) : box_(domain), reach_(reach) {
-    grid_.reset({-reach, -reach}, {domain.width + reach, domain.height + reach}, reach);
+  Cloud(const Domain<D>& domain, double reach) : box_(domain), reach_(reach) {
+    grid_.reset(filled<D>(-reach), make_vec<D>([&](int k) { return domain.length(k) + reach; }), reach);
   }
-  void rebuild(const std::vector<Vec2>& x, std::size_t rows) {
+  void rebuild(const std::vector<Vec<D>>& x, std::size_t rows) {
     pts_.reset(x);
     box_.add_images(pts_, reach_);
     sign_.assign(pts_.n_images(), {});
@@ -47,7 +50,7 @@ class Cloud {
       start_[i + 1] = near_.size();
     }
   }
-  void move(const std::vector<Vec2>& x, std::size_t n) {
+  void move(const std::vector<Vec<D>>& x, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) pts_.position[i] = x[i];
     for (std::size_t k = 0; k < sign_.size(); ++k) {
       const std::size_t j = pts_.n_real + k;
@@ -64,36 +67,32 @@ class Cloud {
   }
 
  private:
-  MirrorBox<2> box_;
+  MirrorBox<D> box_;
   double reach_;
-  Points<2> pts_;
-  CellGrid<2> grid_;
-  std::vector<Vec2> sign_, offset_;
+  Points<D> pts_;
+  CellGrid<D> grid_;
+  std::vector<Vec<D>> sign_, offset_;
   std::vector<std::size_t> start_;
   std::vector<std::int32_t> near_;
 };
 
 // Back inside its region: dx/2 from the walls, into [0, L) along periodic axes, and out of every body by the
 // clearance (a fluid point) or deeper than its depth inside its body (a solid point).
-Vec2 kept_inside(const Domain<2>& domain, const std::vector<PlacedShape>& bodies, const Packing& packing,
-                 const PackedPoint& point, Vec2 p) {
+template <int D>
+Vec<D> kept_inside(const Domain<D>& domain, const std::vector<PlacedBody<D>>& bodies, const Packing& packing,
+                   const PackedPoint<D>& point, Vec<D> p) {
   const double m = 0.5 * packing.dx;
-  if (!domain.periodic_x()) p.x = std::clamp(p.x, m, domain.width - m);
-  if (!domain.periodic_y()) p.y = std::clamp(p.y, m, domain.height - m);
-  auto closest = [&](const PlacedShape& b) {
-    return b.shape->closest(b.to_body(b.centre + domain.separation(p, b.centre)));
-  };
-  auto normal = [](const PlacedShape& b, const Shape::Closest& c) { return b.to_world(c.normal) - b.centre; };
+  for (int k = 0; k < D; ++k)
+    if (!domain.periodic(k)) p[k] = std::clamp(p[k], m, domain.length(k) - m);
   if (point.region >= 0) {
-    const PlacedShape& b = bodies[point.region];
-    const Shape::Closest c = closest(b);
-    if (c.distance > -point.depth) p -= (c.distance + point.depth) * normal(b, c);
+    const SurfaceNear<D> c = surface_near(domain, bodies[point.region], p);
+    if (c.distance > -point.depth) p -= (c.distance + point.depth) * c.normal;
     return domain.wrap(p);
   }
   for (const auto& b : bodies) {
-    if (norm(domain.separation(p, b.centre)) > b.shape->bounding_radius() + packing.fluid_clearance) continue;
-    const Shape::Closest c = closest(b);
-    if (c.distance < packing.fluid_clearance) p += (packing.fluid_clearance - c.distance) * normal(b, c);
+    if (norm(domain.separation(p, b.centre)) > bounding_radius(b) + packing.fluid_clearance) continue;
+    const SurfaceNear<D> c = surface_near(domain, b, p);
+    if (c.distance < packing.fluid_clearance) p += (packing.fluid_clearance - c.distance) * c.normal;
   }
   return domain.wrap(p);
 }
@@ -104,15 +103,16 @@ struct Tiers {
   std::vector<std::size_t> index;
   std::size_t free = 0, rows = 0;  // index[0, free) free, index[0, rows) with psi
 };
-Tiers tiers(const Domain<2>& domain, const std::vector<PackedPoint>& points, double support, double dx) {
+template <int D>
+Tiers tiers(const Domain<D>& domain, const std::vector<PackedPoint<D>>& points, double support, double dx) {
   const double psi_reach = support + 2.0 * dx, sum_reach = psi_reach + support + dx;
-  PointHash hash({0.0, 0.0}, {domain.width, domain.height}, domain, sum_reach);
+  PointHash<D> hash(Vec<D>{}, make_vec<D>([&](int k) { return domain.length(k); }), domain, sum_reach);
   for (const auto& p : points) hash.add(p.at);
   std::vector<int> tier(points.size(), 3);  // 3: not needed
   for (std::size_t i = 0; i < points.size(); ++i)
     if (points[i].region != held_point) {
       tier[i] = 0;
-      hash.for_each_within(points[i].at, sum_reach, [&](std::size_t k, Vec2 d) {
+      hash.for_each_within(points[i].at, sum_reach, [&](std::size_t k, Vec<D> d) {
         tier[k] = std::min(tier[k], norm(d) < psi_reach ? 1 : 2);
       });
     }
@@ -120,50 +120,63 @@ Tiers tiers(const Domain<2>& domain, const std::vector<PackedPoint>& points, dou
   for (int level = 0; level < 3; ++level) {
     for (std::size_t i = 0; i < points.size(); ++i)
       if (tier[i] == level) t.index.push_back(i);
-    (level == 0 ? t.free : t.rows) = t.index.size();
+    if (level == 0) t.free = t.index.size();
+    if (level == 1) t.rows = t.index.size();
   }
   return t;
 }
 
 }  // namespace
 
-void pack(const Domain<2>& domain, const std::vector<PlacedShape>& bodies, const Packing& packing,
-          std::vector<PackedPoint>& points, const std::function<void(double)>& progress) {
-  const QuinticSpline<2> kernel(packing.h);
+template <int D>
+void pack(const Domain<D>& domain, const std::vector<PlacedBody<D>>& bodies, const Packing& packing,
+          std::vector<PackedPoint<D>>& points, const std::function<void(double)>& progress) {
+  const QuinticSpline<D> kernel(packing.h);
   const double dx = packing.dx, support = kernel.support();
   const Tiers t = tiers(domain, points, support, dx);
   const std::vector<std::size_t>& global = t.index;
   const std::size_t n_free = t.free, n_rows = t.rows;
   if (n_free == 0) return;
 
-  std::vector<Vec2> x(global.size()), shift(n_free), since(n_free);
+  std::vector<Vec<D>> x(global.size()), shift(n_free), since(n_free);
   for (std::size_t k = 0; k < global.size(); ++k) x[k] = points[global[k]].at;
   const double psi_0 = lattice_number_density(kernel, dx), w_0 = kernel.W(0.0);
-  const double gain = packing.gain * kernel.h * kernel.h / psi_0;
-  Cloud cloud(domain, support + skin * dx);
+  const double gain = packing.gain * kernel.h * kernel.h / psi_0, parting = packing.parting * dx;
+  Cloud<D> cloud(domain, support + skin * dx);
   cloud.rebuild(x, n_rows);
   std::vector<double> e(global.size(), 0.0);  // psi / psi_0 - 1, zero past the rows
   for (int it = 0; it < packing.iterations; ++it) {
     if (progress) progress(static_cast<double>(it) / packing.iterations);
     for_each_particle(n_rows, [&](std::size_t i) {
       double psi = w_0;
-      cloud.for_each_neighbour(i, [&](std::int32_t, Vec2 rij) {
+      cloud.for_each_neighbour(i, [&](std::int32_t, Vec<D> rij) {
         const double r = norm(rij);
         if (r < support) psi += kernel.W(r);
       });
       e[i] = psi / psi_0 - 1.0;
     });
+    if (std::getenv("ISPH_DEBUG") && (it % 50 == 0 || it == packing.iterations - 1)) {
+      double lo = 0, hi = 0; std::size_t at = 0; int bad = 0;
+      for (std::size_t i = 0; i < n_rows; ++i) { if (e[i] < lo) at = i; lo = std::min(lo, e[i]); hi = std::max(hi, e[i]); bad += e[i] < -0.03; }
+      std::fprintf(stderr, "worst %zu (free %d) at %g %g %g region %d bad %d\n", at, int(at < n_free), x[at][0], x[at][1], D == 3 ? x[at][D-1] : 0.0, points[global[at]].region, bad);
+      std::fprintf(stderr, "it %d free %zu rows %zu e %.4f %.4f\n", it, n_free, n_rows, lo, hi);
+    }
     // Down the gradient of sum (psi / psi_0 - 1)^2, with the background b: -gain sum_j (e_i + e_j + 2 b)
     // dW_ij.
     for_each_particle(n_free, [&](std::size_t i) {
-      Vec2 g;
-      cloud.for_each_neighbour(i, [&](std::int32_t j, Vec2 rij) {
+      Vec<D> g;
+      cloud.for_each_neighbour(i, [&](std::int32_t j, Vec<D> rij) {
         const double r = norm(rij);
         if (r > 0.0 && r < support) g += ((e[i] + e[j] + 2.0 * background) * kernel.dW(r) / r) * rij;
       });
-      Vec2 s = -gain * g;
+      Vec<D> s = -gain * g;
+      if (parting > 0.0)  // pairs closer than the parting spacing pushed apart, half the shortfall each
+        cloud.for_each_neighbour(i, [&](std::int32_t, Vec<D> rij) {
+          const double r = norm(rij);
+          if (r > 0.0 && r < parting) s += (0.5 * (parting - r) / r) * rij;
+        });
       if (norm(s) > most_step * dx) s = (most_step * dx / norm(s)) * s;
-      const Vec2 to = kept_inside(domain, bodies, packing, points[global[i]], x[i] + s);
+      const Vec<D> to = kept_inside(domain, bodies, packing, points[global[i]], x[i] + s);
       shift[i] = domain.separation(to, x[i]);
     });
     for (std::size_t i = 0; i < n_free; ++i) {
@@ -174,12 +187,17 @@ void pack(const Domain<2>& domain, const std::vector<PlacedShape>& bodies, const
     if (2.0 * moved > skin * dx) {
       for (std::size_t i = 0; i < n_free; ++i) x[i] = domain.wrap(x[i]);
       cloud.rebuild(x, n_rows);
-      std::fill(since.begin(), since.end(), Vec2{});
+      std::fill(since.begin(), since.end(), Vec<D>{});
     } else {
       cloud.move(x, n_free);
     }
   }
   for (std::size_t k = 0; k < n_free; ++k) points[global[k]].at = domain.wrap(x[k]);
 }
+
+template void pack<2>(const Domain<2>&, const std::vector<PlacedShape>&, const Packing&,
+                      std::vector<PackedPoint<2>>&, const std::function<void(double)>&);
+template void pack<3>(const Domain<3>&, const std::vector<PlacedSolid>&, const Packing&,
+                      std::vector<PackedPoint<3>>&, const std::function<void(double)>&);
 
 }  // namespace isph

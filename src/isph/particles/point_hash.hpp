@@ -1,8 +1,9 @@
 #pragma once
-// Points added one at a time into square cells of side >= a radius, the periodic axes of a domain wrapped, so
-// that the points within that radius of any position lie in its 3 x 3 block of cells (the layouts' spacing
-// checks).
+// Points added one at a time into square (cubic) cells of side >= a radius, the periodic axes of a domain
+// wrapped, so that the points within that radius of any position lie in its 3 x 3 (x 3) block of cells (the
+// layouts' spacing checks).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -12,42 +13,55 @@
 
 namespace isph {
 
+template <int D>
 class PointHash {
  public:
   // Cells over [lo, hi] (points outside fall in the border cells); a periodic axis of `wrap` is wrapped (then
-  // lo and hi along it are 0 and its length); Domain{} wraps none.
-  PointHash(Vec2 lo, Vec2 hi, const Domain<2>& wrap, double radius) : lo_(lo), wrap_(wrap) {
-    nx_ = std::max(1, static_cast<int>(std::floor((hi.x - lo.x) / radius)));
-    ny_ = std::max(1, static_cast<int>(std::floor((hi.y - lo.y) / radius)));
-    inv_ = {nx_ / (hi.x - lo.x), ny_ / (hi.y - lo.y)};
-    head_.assign(static_cast<std::size_t>(nx_) * ny_, -1);
+  // lo and hi along it are 0 and its length); Domain<D>{} wraps none.
+  PointHash(Vec<D> lo, Vec<D> hi, const Domain<D>& wrap, double radius) : lo_(lo), wrap_(wrap) {
+    for (int k = 0; k < D; ++k) n_[k] = std::max(1, static_cast<int>(std::floor((hi[k] - lo[k]) / radius)));
+    inv_ = make_vec<D>([&](int k) { return n_[k] / (hi[k] - lo[k]); });
+    std::size_t cells = 1;
+    for (int k = 0; k < D; ++k) cells *= static_cast<std::size_t>(n_[k]);
+    head_.assign(cells, -1);
   }
 
   std::size_t size() const { return points_.size(); }
-  Vec2 operator[](std::size_t k) const { return points_[k]; }
-  void add(Vec2 p) {
-    const int c = cell(p);
+  Vec<D> operator[](std::size_t k) const { return points_[k]; }
+  void add(Vec<D> p) {
+    const std::size_t c = cell(p);
     points_.push_back(p);
     next_.push_back(head_[c]);
     head_[c] = static_cast<std::int32_t>(points_.size() - 1);
   }
-  // f(k, d) for every point k with d = p - point k, |d| < radius (radius <= the cells' side).
+  // f(k, d) for every point k with d = p - point k, |d| < radius (radius <= the cells' side); the cells x
+  // fastest, then y (then z).
   template <class F>
-  void for_each_within(Vec2 p, double radius, F&& f) const {
-    const int cx = index(p.x - lo_.x, inv_.x, nx_), cy = index(p.y - lo_.y, inv_.y, ny_);
-    int xs[3], ys[3];
-    const int nxs = block(cx, nx_, wrap_.periodic_x(), xs), nys = block(cy, ny_, wrap_.periodic_y(), ys);
-    for (int b = 0; b < nys; ++b)
-      for (int a = 0; a < nxs; ++a)
-        for (std::int32_t k = head_[static_cast<std::size_t>(ys[b]) * nx_ + xs[a]]; k >= 0; k = next_[k]) {
-          const Vec2 d = wrap_.separation(p, points_[k]);
-          if (norm2(d) < radius * radius) f(static_cast<std::size_t>(k), d);
-        }
+  void for_each_within(Vec<D> p, double radius, F&& f) const {
+    std::array<std::array<int, 3>, D> along;  // the cells of the block along each axis
+    std::array<int, D> count;
+    for (int k = 0; k < D; ++k)
+      count[k] = block(index(p[k] - lo_[k], inv_[k], n_[k]), n_[k], wrap_.periodic(k), along[k].data());
+    auto visit = [&](std::size_t c) {
+      for (std::int32_t k = head_[c]; k >= 0; k = next_[k]) {
+        const Vec<D> d = wrap_.separation(p, points_[k]);
+        if (norm2(d) < radius * radius) f(static_cast<std::size_t>(k), d);
+      }
+    };
+    if constexpr (D == 2) {
+      for (int b = 0; b < count[1]; ++b)
+        for (int a = 0; a < count[0]; ++a) visit(static_cast<std::size_t>(along[1][b]) * n_[0] + along[0][a]);
+    } else {
+      for (int e = 0; e < count[2]; ++e)
+        for (int b = 0; b < count[1]; ++b)
+          for (int a = 0; a < count[0]; ++a)
+            visit((static_cast<std::size_t>(along[2][e]) * n_[1] + along[1][b]) * n_[0] + along[0][a]);
+    }
   }
   // Whether no point lies within `radius` of p.
-  bool clear(Vec2 p, double radius) const {
+  bool clear(Vec<D> p, double radius) const {
     bool any = false;
-    for_each_within(p, radius, [&](std::size_t, Vec2) { any = true; });
+    for_each_within(p, radius, [&](std::size_t, Vec<D>) { any = true; });
     return !any;
   }
 
@@ -55,7 +69,11 @@ class PointHash {
   static int index(double offset, double inv, int n) {
     return std::clamp(static_cast<int>(offset * inv), 0, n - 1);
   }
-  int cell(Vec2 p) const { return index(p.y - lo_.y, inv_.y, ny_) * nx_ + index(p.x - lo_.x, inv_.x, nx_); }
+  std::size_t cell(Vec<D> p) const {  // x fastest
+    std::size_t c = static_cast<std::size_t>(index(p[D - 1] - lo_[D - 1], inv_[D - 1], n_[D - 1]));
+    for (int k = D - 2; k >= 0; --k) c = c * n_[k] + index(p[k] - lo_[k], inv_[k], n_[k]);
+    return c;
+  }
   // The cells c - 1 .. c + 1 along one axis, wrapped or cut at the ends, each once.
   static int block(int c, int n, bool periodic, int* out) {
     if (periodic && n <= 3) {
@@ -72,11 +90,11 @@ class PointHash {
     return count;
   }
 
-  Vec2 lo_, inv_{1.0, 1.0};
-  Domain<2> wrap_;
-  int nx_ = 1, ny_ = 1;
+  Vec<D> lo_, inv_ = filled<D>(1.0);
+  Domain<D> wrap_;
+  std::array<int, D> n_{};
   std::vector<std::int32_t> head_, next_;
-  std::vector<Vec2> points_;
+  std::vector<Vec<D>> points_;
 };
 
 }  // namespace isph
