@@ -1,11 +1,11 @@
-// The body-fitted 3D layout (particles/body_fitted_solids.hpp) at D/dx = 10, what the issue ("Bodies in three
-// dimensions") asks of it: the solid's points stand for the body's volume (N dx^3 within 0.5 %), no two
-// points closer than 0.75 dx, and the number density of every particle within 3 % of the cubic lattice's
-// psi_0; for each kind of solid alone, two spheres 1.5 dx apart and a sphere across a periodic seam. psi is
+// The body-fitted 3D layout of the solids other than spheres (particles/body_fitted_solids.hpp; spheres take
+// their shells, test_sphere_layout.cpp) at D/dx = 10, what the issue ("Bodies in three dimensions") asks of
+// it: the solid's points stand for the body's volume (N dx^3 within 0.5 %), no two points closer than
+// 0.75 dx, and the number density of every particle within 3 % of the cubic lattice's psi_0; for each kind of
+// solid alone, two bodies 1.5 dx apart and a body across a periodic seam. psi is
 // measured as the solver's first step sees it: the quintic kernel at the case's h, summed over the real
 // points and their images through the walls (mirrored) and the periodic sides (shifted), the self term
-// included; psi_0 = lattice_number_density of that kernel. The lattice carve, for comparison, misses a
-// sphere's volume by 5 % at d/dx = 10.
+// included; psi_0 = lattice_number_density of that kernel.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,21 +26,24 @@ namespace {
 
 constexpr double kResolution = 10.0;  // D/dx
 
-Model<3> box(Vec3 size, std::vector<BodySpec<3>> bodies, Layout layout = Layout::body_fitted) {
+Model<3> box(Vec3 size, std::vector<BodySpec<3>> bodies) {
   Model<3> m;
   m.domain.width = size.x;
   m.domain.height = size.y;
   m.domain.depth = size.z;
   m.numerics.resolution = kResolution;
-  m.numerics.layout = layout;
+  m.numerics.layout = Layout::body_fitted;
   m.bodies = std::move(bodies);
   return m;
 }
 
-BodySpec<3> sphere(Vec3 centre) {
+// An ellipsoid of semi-axes 0.5, 0.35, 0.25 (largest diameter D = 1), turned about (1, 1, 0) by 0.4 rad.
+BodySpec<3> ellipsoid(Vec3 centre) {
   BodySpec<3> b;
-  b.shape = SolidKind::sphere;
+  b.shape = SolidKind::ellipsoid;
+  b.semi_axes = {0.5, 0.35, 0.25};
   b.center = centre;
+  b.orientation = {1.0, 1.0, 0.0, 0.4};
   return b;
 }
 
@@ -93,18 +96,9 @@ void expect_holds(const Model<3>& model, const char* what) {
   EXPECT_LE(m.psi_max, 1.03) << what;
 }
 
-TEST(BodyFittedSolids, ASphereAloneOnAndOffTheLattice) {
-  expect_holds(box({2.6, 2.6, 2.6}, {sphere({1.3, 1.3, 1.3})}), "sphere at the centre");
-  expect_holds(box({2.6, 2.6, 2.6}, {sphere({1.27, 1.334, 1.318})}), "sphere off the lattice");
-}
-
-TEST(BodyFittedSolids, AnEllipsoidTurned) {
-  BodySpec<3> b;
-  b.shape = SolidKind::ellipsoid;
-  b.semi_axes = {0.5, 0.35, 0.25};
-  b.center = {1.3, 1.31, 1.29};
-  b.orientation = {1.0, 1.0, 0.0, 0.4};
-  expect_holds(box({2.6, 2.6, 2.6}, {b}), "ellipsoid 1 x 0.7 x 0.5, turned");
+TEST(BodyFittedSolids, AnEllipsoidTurnedOnAndOffTheLattice) {
+  expect_holds(box({2.6, 2.6, 2.6}, {ellipsoid({1.3, 1.3, 1.3})}), "ellipsoid 1 x 0.7 x 0.5, turned");
+  expect_holds(box({2.6, 2.6, 2.6}, {ellipsoid({1.27, 1.334, 1.318})}), "the same off the lattice");
 }
 
 TEST(BodyFittedSolids, ABoxWithRoundedEdgesTurned) {
@@ -127,23 +121,18 @@ TEST(BodyFittedSolids, ACylinderTurned) {
   expect_holds(box({2.6, 2.6, 2.6}, {b}), "cylinder d 0.8 x l 1, turned");
 }
 
-TEST(BodyFittedSolids, TwoSpheresOneAndAHalfSpacingsApart) {
+TEST(BodyFittedSolids, TwoBodiesOneAndAHalfSpacingsApart) {
+  // Two unturned ellipsoids along x, their tips 1.5 dx apart.
   const double gap = 1.5 / kResolution;
-  expect_holds(box({3.8, 2.6, 2.6}, {sphere({1.3, 1.3, 1.3}), sphere({2.3 + gap, 1.3, 1.3})}),
-               "two spheres 1.5 dx apart");
+  BodySpec<3> a = ellipsoid({1.3, 1.3, 1.3}), b = ellipsoid({2.3 + gap, 1.3, 1.3});
+  a.orientation = b.orientation = {0.0, 0.0, 1.0, 0.0};
+  expect_holds(box({3.8, 2.6, 2.6}, {a, b}), "two ellipsoids 1.5 dx apart");
 }
 
-TEST(BodyFittedSolids, ASphereAcrossAPeriodicSeam) {
-  Model<3> m = box({2.6, 2.6, 2.6}, {sphere({0.1, 1.3, 1.3})});
+TEST(BodyFittedSolids, ABodyAcrossAPeriodicSeam) {
+  Model<3> m = box({2.6, 2.6, 2.6}, {ellipsoid({0.07, 1.31, 1.3})});
   m.domain.sides[left_side].kind = m.domain.sides[right_side].kind = SideKind::periodic;
-  expect_holds(m, "sphere across the periodic seam in x");
-}
-
-TEST(BodyFittedSolids, TheLatticeCarveForComparison) {
-  const Model<3> m = box({2.6, 2.6, 2.6}, {sphere({1.3, 1.3, 1.3})}, Layout::lattice);
-  const Measures carved = measure(m);
-  std::cout << "lattice carve: solid volume error " << 100.0 * carved.volume_error[0] << " %\n";
-  EXPECT_GT(carved.volume_error[0], 0.01);  // what the body-fitted layout is for
+  expect_holds(m, "ellipsoid across the periodic seam in x");
 }
 
 }  // namespace

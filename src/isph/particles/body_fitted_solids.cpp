@@ -4,10 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
-#include "isph/particles/layout.hpp"
 #include "isph/particles/packing.hpp"
 #include "isph/particles/point_hash.hpp"
 
@@ -37,26 +34,22 @@ struct LatticePoint {
 
 }  // namespace
 
-std::vector<Vec3> body_fitted_positions(const Domain<3>& domain, double dx, double support,
-                                        const std::vector<PlacedSolid>& bodies,
-                                        const std::function<void(double)>& progress) {
+std::vector<Vec3> pack_about_solids(const Domain<3>& domain, double dx, double support,
+                                    const std::vector<PlacedSolid>& bodies, const std::vector<Vec3>& lattice_points,
+                                    const std::function<void(double)>& progress) {
+  if (bodies.empty()) return lattice_points;
   const double band = support + dx;  // the packed band: solid and fluid points this near a surface
-  std::array<LatticeAxis, 3> axes;
-  for (int k = 0; k < 3; ++k) axes[k] = lattice_axis(domain.length(k), dx, domain.periodic(k));
   std::vector<LatticePoint> lattice;
-  lattice.reserve(static_cast<std::size_t>(axes[0].count) * axes[1].count * axes[2].count);
-  for (int l = 0; l < axes[2].count; ++l) {
-    if (progress) progress(lattice_share * l / axes[2].count);
-    for (int j = 0; j < axes[1].count; ++j)
-      for (int i = 0; i < axes[0].count; ++i) {
-        const Vec3 p{(i + 0.5) * axes[0].spacing, (j + 0.5) * axes[1].spacing, (l + 0.5) * axes[2].spacing};
-        LatticePoint q{p, -1, std::numeric_limits<double>::infinity()};
-        for (std::size_t b = 0; b < bodies.size(); ++b) {
-          const double d = distance_from(domain, bodies[b], p, band);
-          if (d < q.distance) q = {p, static_cast<int>(b), d};
-        }
-        lattice.push_back(q);
-      }
+  lattice.reserve(lattice_points.size());
+  for (std::size_t i = 0; i < lattice_points.size(); ++i) {
+    if (progress && i % 4096 == 0) progress(lattice_share * static_cast<double>(i) / lattice_points.size());
+    const Vec3 p = lattice_points[i];
+    LatticePoint q{p, -1, std::numeric_limits<double>::infinity()};
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const double d = distance_from(domain, bodies[b], p, band);
+      if (d < q.distance) q = {p, static_cast<int>(b), d};
+    }
+    lattice.push_back(q);
   }
 
   // Each body's solid: the deep lattice points below the band, then those of the band deepest first to
@@ -102,21 +95,6 @@ std::vector<Vec3> body_fitted_positions(const Domain<3>& domain, double dx, doub
         kept.add(p.at);
         out.push_back(p.at);
       }
-  if (std::getenv("ISPH_DEBUG")) {
-    long free_solid = 0, free_fluid = 0, held = 0;
-    for (const auto& p : points) (p.region == held_point ? held : p.region >= 0 ? free_solid : free_fluid)++;
-    PointHash<3> all(Vec3{}, {domain.width, domain.height, domain.depth}, domain, dx);
-    for (const auto& p : points) all.add(p.at);
-    int hist[8] = {};
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      double nearest = 1.0;
-      all.for_each_within(points[i].at, dx, [&](std::size_t j, Vec3 d) { if (j != i) nearest = std::min(nearest, norm(d) / dx); });
-      if (nearest < 0.8) hist[std::min(7, int(nearest / 0.1))]++;
-      if (nearest < 0.75 && points[i].region != held_point) std::fprintf(stderr, "close %.3f region %d phi %.3f\n", nearest, points[i].region, (norm(domain.separation(points[i].at, bodies[0].centre)) - bounding_radius(bodies[0])) / dx);
-    }
-    for (int k = 0; k < 8; ++k) std::fprintf(stderr, "nearest [%.1f, %.1f): %d\n", 0.1 * k, 0.1 * k + 0.1, hist[k]);
-    std::fprintf(stderr, "points %zu kept %zu held %ld free solid %ld free fluid %ld\n", points.size(), out.size(), held, free_solid, free_fluid);
-  }
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include "isph/kernels/kernels.hpp"
 #include "isph/particles/body_fitted.hpp"
 #include "isph/particles/body_fitted_solids.hpp"
+#include "isph/particles/sphere_shells.hpp"
 
 namespace isph {
 
@@ -70,6 +71,47 @@ void each_ring_point(const Model<2>& c, F&& add, const std::function<void(double
   }
 }
 
+// The outer shells a sphere gets (sphere_shells.hpp): one kernel support of them (3 dx), fewer where a wall
+// or another body is nearer, so that the outermost keeps dx/2 from the walls and half the gap to the others.
+int outer_shell_count(const Model<3>& c, std::size_t b) {
+  const BodySpec<3>& sphere = c.bodies[b];
+  const double radius = 0.5 * sphere.diameter;
+  double room = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k)
+    if (!c.domain.periodic(k))
+      room = std::min({room, sphere.center[k] - radius, c.domain.length(k) - sphere.center[k] - radius});
+  for (std::size_t o = 0; o < c.bodies.size(); ++o)
+    if (o != b)
+      room = std::min(room, 0.5 * (norm(c.domain.separation(c.bodies[o].center, sphere.center)) - radius -
+                                   shape_of(c.bodies[o], o).bounding_radius()));
+  return std::clamp(static_cast<int>(std::floor(room / c.dx() + 1e-9)), 0, 3);
+}
+
+// Replaces the lattice about sphere b by its shells: the lattice points within R + K dx of its centre go
+// (K outer shells), the shells come in, and the lattice points closer than 0.75 dx to the outermost shell go
+// too, so that no two points are closer than that.
+void fit_sphere(const Model<3>& c, std::size_t b, std::vector<Vec3>& positions) {
+  const double dx = c.dx(), radius = 0.5 * c.bodies[b].diameter;
+  const Vec3 centre = c.bodies[b].center;
+  const int outer = outer_shell_count(c, b);
+  const SphereShells shells = sphere_shells(radius, dx, outer);
+  const double cutoff = radius + outer * dx, band = cutoff + 0.75 * dx;
+  const std::vector<Vec3>& outermost = outer > 0 ? shells.outer.back() : shells.solid.front();
+  const double clearance2 = 0.75 * dx * 0.75 * dx;
+  std::erase_if(positions, [&](Vec3 p) {
+    const Vec3 s = c.domain.separation(p, centre);
+    const double r = norm(s);
+    if (r < cutoff) return true;
+    if (r >= band) return false;
+    return std::any_of(outermost.begin(), outermost.end(), [&](Vec3 q) { return norm2(s - q) < clearance2; });
+  });
+  const Quaternion turn = initial_orientation(c.bodies[b]);
+  auto add = [&](Vec3 s) { positions.push_back(c.domain.wrap(centre + to_world(s, turn))); };
+  for (const auto* layers : {&shells.solid, &shells.outer})
+    for (const auto& shell : *layers)
+      for (Vec3 s : shell) add(s);
+}
+
 template <class F>
 void each_lattice_point(const Model<2>& c, F&& add, const std::function<void(double)>& progress) {
   const LatticeAxis ax = lattice_axis(c.domain.width, c.dx(), c.domain.periodic_x());
@@ -122,25 +164,30 @@ ParticleSet<3> make_layout(const Model<3>& c, const std::function<void(double)>&
     throw InputError("numerics.layout = \"rings\": a 3D case takes \"lattice\" (the rings circle a disk)");
   std::vector<Solid> shapes;
   for (std::size_t b = 0; b < c.bodies.size(); ++b) shapes.push_back(shape_of(c.bodies[b], b));
+  std::array<LatticeAxis, 3> axes;
+  for (int k = 0; k < 3; ++k) axes[k] = lattice_axis(c.domain.length(k), c.dx(), c.domain.periodic(k));
   std::vector<Vec3> positions;
-  if (c.numerics.layout == Layout::body_fitted) {
-    std::vector<PlacedSolid> placed;
+  positions.reserve(static_cast<std::size_t>(axes[0].count) * axes[1].count * axes[2].count);
+  const bool fitted = c.numerics.layout == Layout::body_fitted;
+  const double lattice_share = fitted ? 0.1 : 1.0;  // of the progress, the rest the packing's
+  for (int l = 0; l < axes[2].count; ++l) {
+    if (progress) progress(lattice_share * l / axes[2].count);
+    for (int j = 0; j < axes[1].count; ++j)
+      for (int i = 0; i < axes[0].count; ++i)
+        positions.push_back({(i + 0.5) * axes[0].spacing, (j + 0.5) * axes[1].spacing, (l + 0.5) * axes[2].spacing});
+  }
+  if (fitted) {
+    // Every solid but the spheres packed into the lattice; the spheres on their shells, whose drag is nearer
+    // the reference than on a packed lattice (docs/decisions.md, "Bodies in three dimensions": "Layout").
+    std::vector<PlacedSolid> packed;
     for (std::size_t b = 0; b < c.bodies.size(); ++b)
-      placed.push_back({&shapes[b], c.bodies[b].center, initial_orientation(c.bodies[b])});
+      if (c.bodies[b].shape != SolidKind::sphere)
+        packed.push_back({&shapes[b], c.bodies[b].center, initial_orientation(c.bodies[b])});
     // The packing measures psi with the quintic kernel of the case's h, whatever kernel the case uses.
-    positions = body_fitted_positions(c.domain, c.dx(), kernel_support(KernelKind::quintic, c.h()), placed,
-                                      progress);
-  } else {
-    std::array<LatticeAxis, 3> axes;
-    for (int k = 0; k < 3; ++k) axes[k] = lattice_axis(c.domain.length(k), c.dx(), c.domain.periodic(k));
-    positions.reserve(static_cast<std::size_t>(axes[0].count) * axes[1].count * axes[2].count);
-    for (int l = 0; l < axes[2].count; ++l) {
-      if (progress) progress(static_cast<double>(l) / axes[2].count);
-      for (int j = 0; j < axes[1].count; ++j)
-        for (int i = 0; i < axes[0].count; ++i)
-          positions.push_back(
-              {(i + 0.5) * axes[0].spacing, (j + 0.5) * axes[1].spacing, (l + 0.5) * axes[2].spacing});
-    }
+    positions = pack_about_solids(c.domain, c.dx(), kernel_support(KernelKind::quintic, c.h()), packed, positions,
+                                  [&](double share) { if (progress) progress(lattice_share + (1.0 - lattice_share) * share); });
+    for (std::size_t b = 0; b < c.bodies.size(); ++b)
+      if (c.bodies[b].shape == SolidKind::sphere) fit_sphere(c, b, positions);
   }
   return particles_at(positions, [&](Vec3 p) { return owner(c, shapes, p); });
 }

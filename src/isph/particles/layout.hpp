@@ -15,7 +15,7 @@ namespace isph {
 ParticleSet<2> make_layout(const Model<2>& c, const std::function<void(double)>& progress = {});
 // In 3D a cubic lattice, the bodies carved from it: a point inside a body's solid is its particle
 // ("lattice"); with "body_fitted" a sphere gets concentric shells instead (sphere_shells.hpp) and the other
-// solids are carved; "rings", which circle a disk, is an InputError naming the key.
+// solids are packed into the lattice (body_fitted_solids.hpp); "rings", which circle a disk, is an InputError naming the key.
 ParticleSet<3> make_layout(const Model<3>& c, const std::function<void(double)>& progress = {});
 
 // About how many particles make_layout makes (within a few per cent), without making them: one per dx^2

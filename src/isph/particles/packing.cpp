@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 
 #include "isph/boundaries/points.hpp"
 #include "isph/boundaries/walls.hpp"
@@ -155,12 +153,6 @@ void pack(const Domain<D>& domain, const std::vector<PlacedBody<D>>& bodies, con
       });
       e[i] = psi / psi_0 - 1.0;
     });
-    if (std::getenv("ISPH_DEBUG") && (it % 50 == 0 || it == packing.iterations - 1)) {
-      double lo = 0, hi = 0; std::size_t at = 0; int bad = 0;
-      for (std::size_t i = 0; i < n_rows; ++i) { if (e[i] < lo) at = i; lo = std::min(lo, e[i]); hi = std::max(hi, e[i]); bad += e[i] < -0.03; }
-      std::fprintf(stderr, "worst %zu (free %d) at %g %g %g region %d bad %d\n", at, int(at < n_free), x[at][0], x[at][1], D == 3 ? x[at][D-1] : 0.0, points[global[at]].region, bad);
-      std::fprintf(stderr, "it %d free %zu rows %zu e %.4f %.4f\n", it, n_free, n_rows, lo, hi);
-    }
     // Down the gradient of sum (psi / psi_0 - 1)^2, with the background b: -gain sum_j (e_i + e_j + 2 b)
     // dW_ij.
     for_each_particle(n_free, [&](std::size_t i) {
