@@ -11,6 +11,7 @@
 #include "isph/core/errors.hpp"
 #include "isph/kernels/kernels.hpp"
 #include "isph/particles/body_fitted.hpp"
+#include "isph/particles/body_fitted_solids.hpp"
 #include "isph/particles/sphere_shells.hpp"
 
 namespace isph {
@@ -167,15 +168,27 @@ ParticleSet<3> make_layout(const Model<3>& c, const std::function<void(double)>&
   for (int k = 0; k < 3; ++k) axes[k] = lattice_axis(c.domain.length(k), c.dx(), c.domain.periodic(k));
   std::vector<Vec3> positions;
   positions.reserve(static_cast<std::size_t>(axes[0].count) * axes[1].count * axes[2].count);
+  const bool fitted = c.numerics.layout == Layout::body_fitted;
+  const double lattice_share = fitted ? 0.1 : 1.0;  // of the progress, the rest the packing's
   for (int l = 0; l < axes[2].count; ++l) {
-    if (progress) progress(static_cast<double>(l) / axes[2].count);
+    if (progress) progress(lattice_share * l / axes[2].count);
     for (int j = 0; j < axes[1].count; ++j)
       for (int i = 0; i < axes[0].count; ++i)
         positions.push_back({(i + 0.5) * axes[0].spacing, (j + 0.5) * axes[1].spacing, (l + 0.5) * axes[2].spacing});
   }
-  if (c.numerics.layout == Layout::body_fitted)
+  if (fitted) {
+    // Every solid but the spheres packed into the lattice; the spheres on their shells, whose drag is nearer
+    // the reference than on a packed lattice (docs/decisions.md, "Bodies in three dimensions": "Layout").
+    std::vector<PlacedSolid> packed;
+    for (std::size_t b = 0; b < c.bodies.size(); ++b)
+      if (c.bodies[b].shape != SolidKind::sphere)
+        packed.push_back({&shapes[b], c.bodies[b].center, initial_orientation(c.bodies[b])});
+    // The packing measures psi with the quintic kernel of the case's h, whatever kernel the case uses.
+    positions = pack_about_solids(c.domain, c.dx(), kernel_support(KernelKind::quintic, c.h()), packed, positions,
+                                  [&](double share) { if (progress) progress(lattice_share + (1.0 - lattice_share) * share); });
     for (std::size_t b = 0; b < c.bodies.size(); ++b)
       if (c.bodies[b].shape == SolidKind::sphere) fit_sphere(c, b, positions);
+  }
   return particles_at(positions, [&](Vec3 p) { return owner(c, shapes, p); });
 }
 
