@@ -6,6 +6,8 @@
 // measured as the solver's first step sees it: the quintic kernel at the case's h, summed over the real
 // points and their images through the walls (mirrored) and the periodic sides (shifted), the self term
 // included; psi_0 = lattice_number_density of that kernel.
+// With the runs (label "run") rather than the unit tests: the five layouts take about 80 s in the release
+// build, too long for the sanitizers' debug build that runs the unit tests.
 #include <gtest/gtest.h>
 
 #include <algorithm>
