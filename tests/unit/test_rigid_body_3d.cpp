@@ -84,9 +84,10 @@ TEST(RigidBody3d, ProjectionKeepsMomentumAndAngularMomentumAndIsIdempotent) {
   std::vector<Vec3> again = u;
   project_rigid(e.body, e.particles, again, RigidWeights::uniform);
   for (auto j : e.body.members) expect_near(again[j], u[j], kTol);
-  for (std::size_t i = 0; i < u.size(); ++i) {  // fluid particles untouched
-    if (!e.particles.is_solid(i)) EXPECT_EQ(norm(u[i] - before[i]), 0.0);
-  }
+  for (std::size_t i = 0; i < u.size(); ++i)  // fluid particles untouched
+    if (!e.particles.is_solid(i)) {
+      EXPECT_EQ(norm(u[i] - before[i]), 0.0);
+    }
 }
 
 TEST(Rotation3d, QuaternionsRotateAndCompose) {

@@ -14,24 +14,12 @@
 #include "isph/contact/gap.hpp"
 #include "isph/contact/solid_gap.hpp"
 #include "isph/model/boundary.hpp"
+#include "isph/shapes/placed_solid.hpp"
 #include "isph/shapes/shape.hpp"
 
 namespace isph {
 
-// A body's shape where it stands: a PlacedShape (centre, angle) in 2D, a PlacedSolid (centre, quaternion)
-// in 3D; and its orientation.
-template <int D>
-struct PlacedGeometry;
-template <>
-struct PlacedGeometry<2> {
-  using Type = PlacedShape;
-};
-template <>
-struct PlacedGeometry<3> {
-  using Type = PlacedSolid;
-};
-template <int D>
-using Placed = typename PlacedGeometry<D>::Type;
+// A body's orientation as placed (Placed<D>, shapes/placed_solid.hpp).
 inline double& orientation_of(PlacedShape& p) { return p.angle; }
 inline Quaternion& orientation_of(PlacedSolid& p) { return p.orientation; }
 

@@ -12,23 +12,11 @@
 //   edge or a slanted face it is low, by up to the largest departure of the solids from their bounding
 //   boxes along the axes tried. The normal is that of the best axis; the point midway between the two
 //   support points along it (the middles of faces that face each other).
-#include "isph/bodies/rotation.hpp"
 #include "isph/contact/gap.hpp"
 #include "isph/model/boundary.hpp"
-#include "isph/shapes/solid.hpp"
+#include "isph/shapes/placed_solid.hpp"
 
 namespace isph {
-
-struct PlacedSolid {
-  const Solid* shape;
-  Vec3 centre;
-  Quaternion orientation;
-
-  // The support function in the world frame: the largest (x - centre) . n over the placed solid.
-  double extent(Vec3 n) const { return shape->extent(to_body(n, orientation)); }
-  // The support point in the world frame: the farthest point along n (Solid::support).
-  Vec3 support(Vec3 n) const { return centre + to_world(shape->support(to_body(n, orientation)), orientation); }
-};
 
 // The gap to the wall on `side`: point = the solid's support point toward the wall projected halfway to it,
 // normal = the wall's inward normal. A periodic side is no wall: the default Gap<3> (an infinite distance).

@@ -21,7 +21,7 @@ constexpr double lattice_share = 0.1;   // about the share of the work before th
 // radius, only that lower bound.
 double distance_from(const Domain<3>& domain, const PlacedSolid& body, Vec3 x, double reach) {
   const Vec3 s = domain.separation(x, body.centre);
-  const double beyond = norm(s) - bounding_radius(body);
+  const double beyond = norm(s) - body.shape->bounding_radius();
   return beyond > reach ? beyond : body.signed_distance(body.centre + s);
 }
 
@@ -69,7 +69,7 @@ std::vector<Vec3> pack_about_solids(const Domain<3>& domain, double dx, double s
     std::sort(near.begin(), near.end(), [&](std::size_t i, std::size_t k) {
       return lattice[i].distance < lattice[k].distance || (lattice[i].distance == lattice[k].distance && i < k);
     });
-    const long wanted = std::lround(bodies[b].solid->volume() / (dx * dx * dx)) - deep;
+    const long wanted = std::lround(bodies[b].shape->volume() / (dx * dx * dx)) - deep;
     const long solid = std::clamp<long>(wanted, 0, static_cast<long>(near.size()));
     for (long k = 0; k < solid; ++k) region[near[static_cast<std::size_t>(k)]] = static_cast<int>(b);
   }

@@ -77,7 +77,7 @@ class Cloud {
 // Back inside its region: dx/2 from the walls, into [0, L) along periodic axes, and out of every body by the
 // clearance (a fluid point) or deeper than its depth inside its body (a solid point).
 template <int D>
-Vec<D> kept_inside(const Domain<D>& domain, const std::vector<PlacedBody<D>>& bodies, const Packing& packing,
+Vec<D> kept_inside(const Domain<D>& domain, const std::vector<Placed<D>>& bodies, const Packing& packing,
                    const PackedPoint<D>& point, Vec<D> p) {
   const double m = 0.5 * packing.dx;
   for (int k = 0; k < D; ++k)
@@ -88,7 +88,7 @@ Vec<D> kept_inside(const Domain<D>& domain, const std::vector<PlacedBody<D>>& bo
     return domain.wrap(p);
   }
   for (const auto& b : bodies) {
-    if (norm(domain.separation(p, b.centre)) > bounding_radius(b) + packing.fluid_clearance) continue;
+    if (norm(domain.separation(p, b.centre)) > b.shape->bounding_radius() + packing.fluid_clearance) continue;
     const SurfaceNear<D> c = surface_near(domain, b, p);
     if (c.distance < packing.fluid_clearance) p += (packing.fluid_clearance - c.distance) * c.normal;
   }
@@ -127,7 +127,7 @@ Tiers tiers(const Domain<D>& domain, const std::vector<PackedPoint<D>>& points, 
 }  // namespace
 
 template <int D>
-void pack(const Domain<D>& domain, const std::vector<PlacedBody<D>>& bodies, const Packing& packing,
+void pack(const Domain<D>& domain, const std::vector<Placed<D>>& bodies, const Packing& packing,
           std::vector<PackedPoint<D>>& points, const std::function<void(double)>& progress) {
   const QuinticSpline<D> kernel(packing.h);
   const double dx = packing.dx, support = kernel.support();

@@ -2,7 +2,7 @@
 // Particle packing for an initial layout: the free points moved down the gradient of the spread of the number
 // density about the square (cubic) lattice's (the packing of Colagrossi et al. 2012, with a background
 // pressure as in the shifting of Lind et al. 2012), the other points held, walls mirrored and periodic sides
-// wrapped. Written once for D = 2 and 3; the bodies are PlacedBody<D> (placed_body.hpp).
+// wrapped. Written once for D = 2 and 3; the bodies are Placed<D> (shapes/placed_solid.hpp).
 #include <functional>
 #include <vector>
 
@@ -33,7 +33,7 @@ struct PackedPoint {
 // Move the points that are not held; the held ones only push. Free points stay dx/2 from every wall and
 // inside [0, L) along periodic axes. `progress`, where given, hears the share of the iterations done.
 template <int D>
-void pack(const Domain<D>& domain, const std::vector<PlacedBody<D>>& bodies, const Packing& packing,
+void pack(const Domain<D>& domain, const std::vector<Placed<D>>& bodies, const Packing& packing,
           std::vector<PackedPoint<D>>& points, const std::function<void(double)>& progress = {});
 
 }  // namespace isph
