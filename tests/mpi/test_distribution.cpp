@@ -166,7 +166,15 @@ struct Distributed {
     MigrationBuffers<D> buffers;
     migrate(particles, owner, buffers, MPI_COMM_WORLD);
   }
+  // This rank's halo within the kernel support of the cloud (collective).
+  Halo<D> halo() const {
+    Halo<D> h;
+    h.build(particles, domain, support<D>(kind), MPI_COMM_WORLD);
+    return h;
+  }
 };
+
+const char* name_of(Cloud kind) { return kind == Cloud::random ? "random" : "lattice"; }
 
 // Everything on every rank (the brute force's view): positions and ids of all particles, and who owns each.
 template <int D>
@@ -238,7 +246,7 @@ TYPED_TEST(Distribution, PartsAreBalancedAndHoldEveryParticle) {
   constexpr int D = TypeParam::value;
   for (const Cloud kind : {Cloud::random, Cloud::lattice})
     for (const auto& method : partition_method_names) {
-      SCOPED_TRACE(kind == Cloud::random ? "random" : "lattice");
+      SCOPED_TRACE(name_of(kind));
       SCOPED_TRACE(method.name);
       Distributed<D> run(kind, method.value);
       long long outside = 0;  // owners that are no rank
@@ -260,7 +268,7 @@ TYPED_TEST(Distribution, PartsAreBalancedAndHoldEveryParticle) {
 TYPED_TEST(Distribution, MigrationLosesAndDuplicatesNothing) {
   constexpr int D = TypeParam::value;
   for (const Cloud kind : {Cloud::random, Cloud::lattice}) {
-    SCOPED_TRACE(kind == Cloud::random ? "random" : "lattice");
+    SCOPED_TRACE(name_of(kind));
     Distributed<D> run(kind);
     // All ids on rank 0 are 0..N-1, each once.
     const Everything<D> all(run.particles);
@@ -285,10 +293,9 @@ TYPED_TEST(Distribution, MigrationLosesAndDuplicatesNothing) {
 TYPED_TEST(Distribution, HaloIsExactlyTheParticlesWithinTheRadius) {
   constexpr int D = TypeParam::value;
   for (const Cloud kind : {Cloud::random, Cloud::lattice}) {
-    SCOPED_TRACE(kind == Cloud::random ? "random" : "lattice");
+    SCOPED_TRACE(name_of(kind));
     Distributed<D> run(kind);
-    Halo<D> halo;
-    halo.build(run.particles, run.domain, support<D>(run.kind), MPI_COMM_WORLD);
+    Halo<D> halo = run.halo();
     // The brute force: every particle of another rank within the radius of one of this rank's, by separation;
     // those found through a periodic side alone counted apart.
     const Everything<D> all(run.particles);
@@ -331,10 +338,9 @@ TYPED_TEST(Distribution, HaloIsExactlyTheParticlesWithinTheRadius) {
 TYPED_TEST(Distribution, HaloRefreshCarriesChangedFields) {
   constexpr int D = TypeParam::value;
   for (const Cloud kind : {Cloud::random, Cloud::lattice}) {
-    SCOPED_TRACE(kind == Cloud::random ? "random" : "lattice");
+    SCOPED_TRACE(name_of(kind));
     Distributed<D> run(kind);
-    Halo<D> halo;
-    halo.build(run.particles, run.domain, support<D>(run.kind), MPI_COMM_WORLD);
+    Halo<D> halo = run.halo();
     // The owners change pressure and velocity, and density, which is not refreshed.
     auto pressure_of = [](std::int32_t id) { return -2.0 * id; };
     auto velocity_of = [](std::int32_t id) { return filled<D>(0.5 * id); };
