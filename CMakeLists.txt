@@ -67,18 +67,20 @@ else()
   message(STATUS "isph: hypre not found; numerics.ppe_solver = \"bicgstab-amg\" is unavailable")
 endif()
 
-# The particles over MPI ranks (issue 26): Zoltan's partitions, migration and halos (src/isph/distribution/).
-# Optional, and not yet used by the solver; built where MPI and Debian's Zoltan (libtrilinos-zoltan-dev) are.
+# The particles over MPI ranks (issue 26): Zoltan's partitions, migration and halos, and the pressure rows
+# numbered over the ranks for hypre (src/isph/distribution/). Optional, and not yet used by the solver; built
+# where MPI, hypre and Debian's Zoltan (libtrilinos-zoltan-dev) are.
 find_path(ZOLTAN_INCLUDE_DIR zoltan.h PATH_SUFFIXES trilinos)
 find_library(ZOLTAN_LIBRARY NAMES trilinos_zoltan zoltan)
-if(MPI_CXX_FOUND AND ZOLTAN_INCLUDE_DIR AND ZOLTAN_LIBRARY AND NOT ISPH_FUZZ)
+if(MPI_CXX_FOUND AND ZOLTAN_INCLUDE_DIR AND ZOLTAN_LIBRARY AND HYPRE_LIBRARY AND HYPRE_INCLUDE_DIR
+   AND NOT ISPH_FUZZ)
   message(STATUS "isph: Zoltan found: ${ZOLTAN_LIBRARY}")
   file(GLOB ISPH_DISTRIBUTED_SOURCES CONFIGURE_DEPENDS src/isph/distribution/*.cpp)
   add_library(isph_distributed STATIC ${ISPH_DISTRIBUTED_SOURCES})
-  target_include_directories(isph_distributed SYSTEM PRIVATE ${ZOLTAN_INCLUDE_DIR})
-  target_link_libraries(isph_distributed PUBLIC isph_core MPI::MPI_CXX PRIVATE ${ZOLTAN_LIBRARY})
+  target_include_directories(isph_distributed SYSTEM PRIVATE ${ZOLTAN_INCLUDE_DIR} PUBLIC ${HYPRE_INCLUDE_DIR})
+  target_link_libraries(isph_distributed PUBLIC isph_core MPI::MPI_CXX ${HYPRE_LIBRARY} PRIVATE ${ZOLTAN_LIBRARY})
 else()
-  message(STATUS "isph: MPI or Zoltan not found; the distribution layer (isph_distributed) is not built")
+  message(STATUS "isph: MPI, hypre or Zoltan not found; the distribution layer (isph_distributed) is not built")
 endif()
 
 add_executable(isph src/app/main.cpp)

@@ -18,25 +18,14 @@
 #include "isph/distribution/halo.hpp"
 #include "isph/distribution/migration.hpp"
 #include "isph/distribution/partition.hpp"
+#include "ranks.hpp"
 
 namespace isph {
 namespace {
 
-int rank_of() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int ranks_of() {
-  int n = 0;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
-long long sum_over_ranks(long long v) {
-  long long s = 0;
-  MPI_Allreduce(&v, &s, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
-  return s;
-}
+using test::rank_of;
+using test::ranks_of;
+using test::sum_over_ranks;
 
 // The box and its one periodic axis: 2D 2 x 1, periodic in x; 3D 1 x 1.5 x 0.75, periodic in y. Along the
 // periodic (and longest) axis RCB cuts first, so the parts at its two ends meet across the periodic side.
@@ -166,13 +155,24 @@ struct Distributed {
     MigrationBuffers<D> buffers;
     migrate(particles, owner, buffers, MPI_COMM_WORLD);
   }
-  // This rank's halo within the kernel support of the cloud (collective).
-  Halo<D> halo() const {
+  // This rank's halo within the kernel support of the cloud, its copies appended to `particles`
+  // (collective).
+  Halo<D> halo() {
     Halo<D> h;
     h.build(particles, domain, support<D>(kind), MPI_COMM_WORLD);
     return h;
   }
 };
+
+// The copies of a halo built on `particles`: the particles after this rank's own.
+template <int D>
+ParticleSet<D> copies_of(const ParticleSet<D>& particles, const Halo<D>& halo) {
+  ParticleSet<D> copies;
+  const auto own = static_cast<std::ptrdiff_t>(halo.owned());
+  for_each_field_pair(particles, copies,
+                      [&](std::string_view, const auto& from, auto& to) { to.assign(from.begin() + own, from.end()); });
+  return copies;
+}
 
 const char* name_of(Cloud kind) { return kind == Cloud::random ? "random" : "lattice"; }
 
@@ -295,24 +295,29 @@ TYPED_TEST(Distribution, HaloIsExactlyTheParticlesWithinTheRadius) {
   for (const Cloud kind : {Cloud::random, Cloud::lattice}) {
     SCOPED_TRACE(name_of(kind));
     Distributed<D> run(kind);
+    const Everything<D> all(run.particles);
+    const ParticleSet<D> own = run.particles;
     Halo<D> halo = run.halo();
+    EXPECT_EQ(halo.owned(), own.size());
+    EXPECT_EQ(run.particles.size(), own.size() + halo.size());
+    EXPECT_EQ(sum_over_ranks(wrong_fields(run.particles, run.points)), 0);  // own particles untouched
     // The brute force: every particle of another rank within the radius of one of this rank's, by separation;
     // those found through a periodic side alone counted apart.
-    const Everything<D> all(run.particles);
     const double r2 = support<D>(run.kind) * support<D>(run.kind);
     std::vector<std::int32_t> expected;
     long long across = 0;
     for (std::size_t j = 0; j < all.id.size(); ++j) {
       if (all.rank[j] == rank_of()) continue;
       bool within = false, direct = false;
-      for (const Vec<D>& own : run.particles.position) {
-        within = within || norm2(run.domain.separation(all.position[j], own)) < r2;
-        direct = direct || norm2(all.position[j] - own) < r2;
+      for (const Vec<D>& x : own.position) {
+        within = within || norm2(run.domain.separation(all.position[j], x)) < r2;
+        direct = direct || norm2(all.position[j] - x) < r2;
       }
       if (within) expected.push_back(all.id[j]);
       across += within && !direct;
     }
-    std::vector<std::int32_t> found = halo.particles().id;
+    ParticleSet<D> copies = copies_of(run.particles, halo);
+    std::vector<std::int32_t> found = copies.id;
     std::sort(expected.begin(), expected.end());
     std::sort(found.begin(), found.end());
     std::vector<std::int32_t> differ;
@@ -322,7 +327,6 @@ TYPED_TEST(Distribution, HaloIsExactlyTheParticlesWithinTheRadius) {
     EXPECT_EQ(sum_over_ranks(static_cast<long long>(found.size())), sum_over_ranks(expected.size()));
     EXPECT_GT(sum_over_ranks(across), 0);  // the periodic side was crossed
     // Every copy carries its particle's fields and sits in its owner's group.
-    ParticleSet<D> copies = halo.particles();
     EXPECT_EQ(sum_over_ranks(wrong_fields(copies, run.points)), 0);
     std::vector<int> owner_by_id(run.size());
     for (std::size_t j = 0; j < all.id.size(); ++j) owner_by_id[all.id[j]] = all.rank[j];
@@ -332,6 +336,10 @@ TYPED_TEST(Distribution, HaloIsExactlyTheParticlesWithinTheRadius) {
            ++k)
         misplaced += owner_by_id[copies.id[k]] != r;
     EXPECT_EQ(sum_over_ranks(misplaced), 0);
+    // Dropped, the copies go and this rank's own particles are as before.
+    halo.drop(run.particles);
+    EXPECT_EQ(run.particles.id, own.id);
+    EXPECT_EQ(sum_over_ranks(wrong_fields(run.particles, run.points)), 0);
   }
 }
 
@@ -344,14 +352,14 @@ TYPED_TEST(Distribution, HaloRefreshCarriesChangedFields) {
     // The owners change pressure and velocity, and density, which is not refreshed.
     auto pressure_of = [](std::int32_t id) { return -2.0 * id; };
     auto velocity_of = [](std::int32_t id) { return filled<D>(0.5 * id); };
-    for (std::size_t i = 0; i < run.particles.size(); ++i) {
+    for (std::size_t i = 0; i < halo.owned(); ++i) {
       run.particles.pressure[i] = pressure_of(run.particles.id[i]);
       run.particles.velocity[i] = velocity_of(run.particles.id[i]);
       run.particles.density[i] = -1.0;
     }
     const std::array<std::string_view, 2> fields{"pressure", "velocity"};
     halo.refresh(run.particles, fields, MPI_COMM_WORLD);
-    const ParticleSet<D>& copies = halo.particles();
+    const ParticleSet<D> copies = copies_of(run.particles, halo);
     long long stale = 0, touched = 0;
     for (std::size_t k = 0; k < copies.size(); ++k) {
       stale += copies.pressure[k] != pressure_of(copies.id[k]);
@@ -361,6 +369,13 @@ TYPED_TEST(Distribution, HaloRefreshCarriesChangedFields) {
     EXPECT_GT(sum_over_ranks(static_cast<long long>(copies.size())), 0);
     EXPECT_EQ(sum_over_ranks(stale), 0);
     EXPECT_EQ(sum_over_ranks(touched), 0);
+    // A field kept beside the particle set, one entry per own particle, gets the copies' entries after them.
+    std::vector<std::int64_t> twice_id(halo.owned());
+    for (std::size_t i = 0; i < halo.owned(); ++i) twice_id[i] = 2 * std::int64_t{run.particles.id[i]};
+    halo.refresh(twice_id, MPI_COMM_WORLD);
+    long long wrong = twice_id.size() != run.particles.size();
+    for (std::size_t i = 0; i < twice_id.size() && !wrong; ++i) wrong += twice_id[i] != 2 * run.particles.id[i];
+    EXPECT_EQ(sum_over_ranks(wrong), 0);
     // A name that is no field is refused on every rank before anything is sent.
     const std::array<std::string_view, 1> unknown{"presure"};
     EXPECT_THROW(halo.refresh(run.particles, unknown, MPI_COMM_WORLD), std::invalid_argument);
@@ -370,17 +385,4 @@ TYPED_TEST(Distribution, HaloRefreshCarriesChangedFields) {
 }  // namespace
 }  // namespace isph
 
-// MPI around GoogleTest; the ranks other than 0 print nothing, and the exit status is the worst rank's.
-int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  if (isph::rank_of() != 0) {
-    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
-    delete listeners.Release(listeners.default_result_printer());
-  }
-  const int failed = RUN_ALL_TESTS();
-  int worst = 0;
-  MPI_Allreduce(&failed, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  MPI_Finalize();
-  return worst;
-}
+int main(int argc, char** argv) { return isph::test::run_tests_on_ranks(argc, argv); }

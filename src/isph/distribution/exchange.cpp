@@ -48,14 +48,15 @@ void reverse_plan(const ExchangePlan& plan, ExchangePlan& back) {
 
 template <int D>
 void exchange_particles(const ParticleSet<D>& from, const ExchangePlan& plan, ParticleSet<D>& to,
-                        std::vector<std::byte>& buffer, MPI_Comm comm) {
+                        std::vector<std::byte>& buffer, MPI_Comm comm, std::size_t at) {
   for_each_field_pair(
-      from, to, [&](std::string_view, const auto& a, auto& b) { exchange_field(a, plan, b, buffer, comm); });
+      from, to, [&](std::string_view, const auto& a, auto& b) { exchange_field(a, plan, b, buffer, comm, at); });
 }
 
 template <int D>
 void exchange_fields(const ParticleSet<D>& from, const ExchangePlan& plan, ParticleSet<D>& to,
-                     std::span<const std::string_view> names, std::vector<std::byte>& buffer, MPI_Comm comm) {
+                     std::span<const std::string_view> names, std::vector<std::byte>& buffer, MPI_Comm comm,
+                     std::size_t at) {
   std::size_t known = 0;  // checked before anything is sent, so that no rank is left waiting
   to.for_each_field([&](std::string_view name, const auto&, bool) {
     known += static_cast<std::size_t>(std::count(names.begin(), names.end(), name));
@@ -63,17 +64,17 @@ void exchange_fields(const ParticleSet<D>& from, const ExchangePlan& plan, Parti
   if (known != names.size())
     throw std::invalid_argument("exchange_fields: a name that is not a field of the particle set");
   for_each_field_pair(from, to, [&](std::string_view name, const auto& a, auto& b) {
-    if (std::find(names.begin(), names.end(), name) != names.end()) exchange_field(a, plan, b, buffer, comm);
+    if (std::find(names.begin(), names.end(), name) != names.end()) exchange_field(a, plan, b, buffer, comm, at);
   });
 }
 
 template void exchange_particles(const ParticleSet<2>&, const ExchangePlan&, ParticleSet<2>&,
-                                 std::vector<std::byte>&, MPI_Comm);
+                                 std::vector<std::byte>&, MPI_Comm, std::size_t);
 template void exchange_particles(const ParticleSet<3>&, const ExchangePlan&, ParticleSet<3>&,
-                                 std::vector<std::byte>&, MPI_Comm);
+                                 std::vector<std::byte>&, MPI_Comm, std::size_t);
 template void exchange_fields(const ParticleSet<2>&, const ExchangePlan&, ParticleSet<2>&,
-                              std::span<const std::string_view>, std::vector<std::byte>&, MPI_Comm);
+                              std::span<const std::string_view>, std::vector<std::byte>&, MPI_Comm, std::size_t);
 template void exchange_fields(const ParticleSet<3>&, const ExchangePlan&, ParticleSet<3>&,
-                              std::span<const std::string_view>, std::vector<std::byte>&, MPI_Comm);
+                              std::span<const std::string_view>, std::vector<std::byte>&, MPI_Comm, std::size_t);
 
 }  // namespace isph

@@ -36,21 +36,22 @@ void plan_by_destination(const std::vector<int>& destination, ExchangePlan& plan
 // The plan that answers `plan`: each received particle back to its sender, in the order it came.
 void reverse_plan(const ExchangePlan& plan, ExchangePlan& back);
 
-// to = from[send_index] of every rank along `plan`, grouped by source rank (one MPI_Alltoallv); `buffer` is
-// storage kept between calls.
+// to[at ..] = from[send_index] of every rank along `plan`, grouped by source rank (one MPI_Alltoallv), `to`
+// then holding at + plan.received() entries (its first `at` kept); `buffer` is storage kept between calls.
+// `from` and `to` may be one vector (a rank's own particles sent into the copies after them).
 template <class T>
 void exchange_field(const std::vector<T>& from, const ExchangePlan& plan, std::vector<T>& to,
-                    std::vector<std::byte>& buffer, MPI_Comm comm) {
+                    std::vector<std::byte>& buffer, MPI_Comm comm, std::size_t at = 0) {
   static_assert(std::is_trivially_copyable_v<T>, "a field travels as bytes");
   const std::size_t n = plan.send_index.size();
   buffer.resize(n * sizeof(T));
   for (std::size_t k = 0; k < n; ++k)
     std::memcpy(buffer.data() + k * sizeof(T), &from[plan.send_index[k]], sizeof(T));
-  to.resize(plan.received());
+  to.resize(at + plan.received());  // after the packing: `from` may be `to`
   MPI_Datatype type;
   MPI_Type_contiguous(static_cast<int>(sizeof(T)), MPI_BYTE, &type);
   MPI_Type_commit(&type);
-  MPI_Alltoallv(buffer.data(), plan.send_count.data(), plan.send_offset.data(), type, to.data(),
+  MPI_Alltoallv(buffer.data(), plan.send_count.data(), plan.send_offset.data(), type, to.data() + at,
                 plan.recv_count.data(), plan.recv_offset.data(), type, comm);
   MPI_Type_free(&type);
 }
@@ -66,14 +67,16 @@ void for_each_field_pair(const ParticleSet<D>& a, ParticleSet<D>& b, F&& f) {
   });
 }
 
-// Exchanges every field of `from` along `plan` into `to` (which then holds plan.received() particles).
+// Exchanges every field of `from` along `plan` into `to` from particle `at` on (`to` then holds
+// at + plan.received() particles, its first `at` kept); `from` may be `to`.
 template <int D>
 void exchange_particles(const ParticleSet<D>& from, const ExchangePlan& plan, ParticleSet<D>& to,
-                        std::vector<std::byte>& buffer, MPI_Comm comm);
-// Exchanges the named fields alone; the other fields of `to` are left as they are (same size as the plan's).
-// An unknown name is an std::invalid_argument. Every rank must name the same fields.
+                        std::vector<std::byte>& buffer, MPI_Comm comm, std::size_t at = 0);
+// Exchanges the named fields alone; the other fields of `to` are left as they are (of the same size). An
+// unknown name is an std::invalid_argument. Every rank must name the same fields.
 template <int D>
 void exchange_fields(const ParticleSet<D>& from, const ExchangePlan& plan, ParticleSet<D>& to,
-                     std::span<const std::string_view> names, std::vector<std::byte>& buffer, MPI_Comm comm);
+                     std::span<const std::string_view> names, std::vector<std::byte>& buffer, MPI_Comm comm,
+                     std::size_t at = 0);
 
 }  // namespace isph

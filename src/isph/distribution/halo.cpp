@@ -40,11 +40,12 @@ void for_each_image(Vec<D> p, const Domain<D>& domain, F&& f) {
 }  // namespace
 
 template <int D>
-void Halo<D>::build(const ParticleSet<D>& owned, const Domain<D>& domain, double radius, MPI_Comm comm) {
+void Halo<D>::build(ParticleSet<D>& particles, const Domain<D>& domain, double radius, MPI_Comm comm) {
   int ranks = 0, rank = 0;
   MPI_Comm_size(comm, &ranks);
   MPI_Comm_rank(comm, &rank);
-  const std::vector<Vec<D>>& position = owned.position;
+  owned_ = particles.size();
+  const std::vector<Vec<D>>& position = particles.position;
   // 1. Every rank's box of its own particles, [lo, hi] (lo > hi for none).
   std::array<double, 2 * D> box;
   std::fill(box.begin(), box.begin() + D, std::numeric_limits<double>::infinity());
@@ -120,13 +121,13 @@ void Halo<D>::build(const ParticleSet<D>& owned, const Domain<D>& domain, double
   offsets_of(plan_.send_count, plan_.send_offset);
   offsets_of(plan_.recv_count, plan_.recv_offset);
 
-  // 5. The copies, every field.
-  exchange_particles(owned, plan_, copies_, bytes_, comm);
+  // 5. The copies, every field, after the own particles.
+  exchange_particles(particles, plan_, particles, bytes_, comm, owned_);
 }
 
 template <int D>
-void Halo<D>::refresh(const ParticleSet<D>& owned, std::span<const std::string_view> fields, MPI_Comm comm) {
-  exchange_fields(owned, plan_, copies_, fields, bytes_, comm);
+void Halo<D>::refresh(ParticleSet<D>& particles, std::span<const std::string_view> fields, MPI_Comm comm) {
+  exchange_fields(particles, plan_, particles, fields, bytes_, comm, owned_);
 }
 
 template class Halo<2>;

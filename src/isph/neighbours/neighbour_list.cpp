@@ -10,8 +10,9 @@
 namespace isph {
 
 template <int D>
-void NeighbourList<D>::build(const Points<D>& points, const Kernel<D>& kernel, CellGrid<D>& grid) {
-  const std::size_t n = points.n_real;
+void NeighbourList<D>::build(const Points<D>& points, const Kernel<D>& kernel, CellGrid<D>& grid,
+                             std::size_t rows) {
+  const std::size_t n = std::min(rows, points.n_real);
   const auto& x = points.position;
   const double support = kernel.support();
   const double support2 = support * support;

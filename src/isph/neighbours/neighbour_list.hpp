@@ -1,5 +1,6 @@
 #pragma once
-// Neighbour lists in compressed rows, built once per position update: for every real particle i, the
+// Neighbour lists in compressed rows, built once per position update: for every real particle i (or the first
+// few: a rank's own, docs/decisions.md "Particles over MPI ranks"), the
 // points j (real or image, self included) with |r_ij| < support, with the kernel values and gradients
 // that the sweeps reuse. The colour kernel's values are not stored: the colour function needs them only
 // on the rows that meet a solid particle, where it evaluates them from the distance.
@@ -53,8 +54,10 @@ struct NeighbourList {
   std::int64_t end(std::size_t i) const { return offset[i + 1]; }
   std::size_t pairs() const { return index.size(); }
 
-  // Rebuild for all real points of `points`; `grid` is re-binned over all points.
-  void build(const Points<D>& points, const Kernel<D>& kernel, CellGrid<D>& grid);
+  // Rebuild the rows of the first `rows` real points of `points` (all of them by default; a rank's own
+  // particles where the others are its halo's copies); `grid` is re-binned over all points.
+  static constexpr std::size_t all_real = static_cast<std::size_t>(-1);
+  void build(const Points<D>& points, const Kernel<D>& kernel, CellGrid<D>& grid, std::size_t rows = all_real);
 
  private:
   std::vector<std::int32_t> count_;

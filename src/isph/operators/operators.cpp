@@ -12,7 +12,7 @@ void point_volumes(const Points<D>& points, const std::vector<double>& psi, std:
 
 template <int D>
 void compute_correction(const Neighbourhood<D>& nb, double det_min, Correction<D>& c) {
-  const std::size_t n = nb.points.n_real;
+  const std::size_t n = nb.list.rows();
   c.a_inverse.resize(n);
   c.laplacian_factor.resize(n);
   for_each_particle(n, [&](std::size_t i) {

@@ -129,7 +129,8 @@ Vec<D> vector_laplacian(const Neighbourhood<D>& nb, const Correction<D>& c, cons
   return lap;
 }
 
-// Compute the correction of every real particle; a near-singular tensor (det a < det_min) falls back to I.
+// Compute the correction of every row of the neighbour list (every real particle, or a rank's own); a
+// near-singular tensor (det a < det_min) falls back to I.
 template <int D>
 void compute_correction(const Neighbourhood<D>& nb, double det_min, Correction<D>& c);
 

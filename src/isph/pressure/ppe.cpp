@@ -41,7 +41,7 @@ std::int32_t distinct_columns(const NeighbourList<D>& list, const Points<D>& poi
 template <int D>
 double pressure_source(const Neighbourhood<D>& nb, const Correction<D>& c, const std::vector<Vec<D>>& u_star,
                        double dt, std::int32_t pinned, Eigen::VectorXd& rhs, DensityRelaxation relaxation) {
-  const std::size_t n = nb.points.n_real;
+  const std::size_t n = nb.list.rows();
   for_each_particle(n, [&](std::size_t i) { rhs[i] = -divergence(nb, c, u_star, i) / dt; });  // Eq. (15)
   const double divergence_max = dt * max_over(n, [&](std::size_t i) { return std::abs(rhs[i]); });
   if (relaxation.alpha > 0.0)  // lap(p)/rho = div u*/dt + alpha (1 - psi/psi_0)/(dt tau), after Asai et al.
@@ -59,7 +59,7 @@ double pressure_source(const Neighbourhood<D>& nb, const Correction<D>& c, const
 template <int D>
 void PressureSystem::assemble(const Neighbourhood<D>& nb, const Correction<D>& c, const std::vector<double>& rho,
                               double eta2, std::int32_t pinned) {
-  const std::size_t n = nb.points.n_real;
+  const std::size_t n = nb.list.rows();
   const auto pinned_row = static_cast<std::size_t>(pinned);
 
   // Pass 1: the length of every merged row, hence the row starts.

@@ -36,7 +36,9 @@ double pressure_source(const Neighbourhood<D>& nb, const Correction<D>& c, const
 
 class PressureSystem {
  public:
-  // Assemble A = -L(1/rho) in compressed rows, in parallel; `pinned` is the row replaced by p = 0.
+  // Assemble A = -L(1/rho) in compressed rows, in parallel, one row for each row of the neighbour list (every
+  // real particle, or a rank's own), its columns the real points (images folded into their parents);
+  // `pinned` is the row replaced by p = 0 (none if it is no row).
   template <int D>
   void assemble(const Neighbourhood<D>& nb, const Correction<D>& c, const std::vector<double>& rho, double eta2,
                 std::int32_t pinned);
