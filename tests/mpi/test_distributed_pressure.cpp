@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "isph/boundaries/walls.hpp"
-#include "isph/distribution/global_rows.hpp"
+#include "isph/distribution/row_numbering.hpp"
 #include "isph/distribution/halo.hpp"
 #include "isph/distribution/migration.hpp"
 #include "isph/distribution/partition.hpp"
@@ -159,7 +159,7 @@ struct Distributed {
     migrate(particles, owner, buffers, MPI_COMM_WORLD);
 
     halo.build(particles, domain, operators.kernel.support(), MPI_COMM_WORLD);
-    rows.number(halo, MPI_COMM_WORLD);
+    number_rows(halo, MPI_COMM_WORLD, rows);
     operators.find_neighbours(domain, particles.position, halo.owned(), particles.number_density);
     const std::array<std::string_view, 1> psi{"number_density"};
     halo.refresh(particles, psi, MPI_COMM_WORLD);  // the copies' rows are not this rank's: their owners' psi

@@ -3,6 +3,7 @@
 #include <zoltan.h>
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -72,6 +73,7 @@ Partitioner<D>::Partitioner(MPI_Comm comm, PartitionMethod method) : comm_(comm)
   Zoltan_Set_Param(zoltan_, "OBJ_WEIGHT_DIM", "1");
   Zoltan_Set_Param(zoltan_, "IMBALANCE_TOL", "1.01");  // Zoltan's default, 1.1, is the repartition threshold
   Zoltan_Set_Param(zoltan_, "RETURN_LISTS", "PARTS");  // every particle's new part, moving or not
+  Zoltan_Set_Param(zoltan_, "KEEP_CUTS", "1");         // for locate(): the parts as regions of space
 }
 
 template <int D>
@@ -104,6 +106,16 @@ void Partitioner<D>::assign(const std::vector<Vec<D>>& positions, std::vector<in
   for (int k = 0; k < exports; ++k) owner[export_local[k]] = export_rank[k];
   Zoltan_LB_Free_Part(&import_global, &import_local, &import_rank, &import_part);
   Zoltan_LB_Free_Part(&export_global, &export_local, &export_rank, &export_part);
+}
+
+template <int D>
+void Partitioner<D>::locate(const std::vector<Vec<D>>& positions, std::vector<int>& owner) const {
+  owner.resize(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    std::array<double, D> xyz;
+    for (int k = 0; k < D; ++k) xyz[k] = positions[i][k];
+    check(Zoltan_LB_Point_Assign(zoltan_, xyz.data(), &owner[i]), "Zoltan_LB_Point_Assign");
+  }
 }
 
 double imbalance(std::size_t count, MPI_Comm comm) {

@@ -37,6 +37,9 @@ class Partitioner {
   // owner[i] = the rank that owns this rank's particle at positions[i] in a partition of all ranks' particles
   // into parts of equal count (collective).
   void assign(const std::vector<Vec<D>>& positions, std::vector<int>& owner);
+  // owner[i] = the rank whose part of space, as the last assign cut it, holds positions[i] (local: moved
+  // particles follow the parts without a new partition).
+  void locate(const std::vector<Vec<D>>& positions, std::vector<int>& owner) const;
 
  private:
   MPI_Comm comm_;

@@ -7,15 +7,21 @@ namespace isph {
 template <int D>
 void ViscousTerm::apply(const Neighbourhood<D>& nb, const Correction<D>& c, const std::vector<Vec<D>>& u,
                         const std::vector<double>& mu, ViscousWorkspace<D>& w, std::vector<Vec<D>>& div_tau) const {
-  const std::size_t n = nb.points.n_real;
+  const std::size_t n = nb.list.rows();
   if (form == ViscousOperator::nested) {
-    w.grad_u.resize(n);
-    w.stress.resize(n);
+    // Every real point's entry, as the divergence reads them: a rank's copies of other ranks' particles are
+    // real points past the list's rows, whose entries their owners compute.
+    w.grad_u.resize(nb.points.n_real);
+    w.stress.resize(nb.points.n_real);
     for_each_particle(n, [&](std::size_t i) {
       const Mat<D> G = vector_gradient(nb, c, u, i);
       w.grad_u[i] = G;
       w.stress[i] = mu[i] * (G + G.transpose());  // Eq. (3)
     });
+    if (w.refresh_copies) {
+      w.refresh_copies(w.grad_u);
+      w.refresh_copies(w.stress);
+    }
     const bool banded = in_wall_band_.size() == n;
     for_each_particle(n, [&](std::size_t i) {
       div_tau[i] = banded && in_wall_band_[i] ? pairwise_viscous_term(nb, c, u, mu, blending, eta2, i)
@@ -34,8 +40,8 @@ void ViscousTerm::find_wall_band(const Neighbourhood<D>& nb) {
     in_wall_band_.clear();
     return;
   }
-  in_wall_band_.resize(nb.points.n_real);
-  for_each_particle(nb.points.n_real, [&](std::size_t i) {
+  in_wall_band_.resize(nb.list.rows());
+  for_each_particle(nb.list.rows(), [&](std::size_t i) {
     bool meets_a_wall = false;
     for (auto k = nb.list.begin(i); k < nb.list.end(i) && !meets_a_wall; ++k) {
       const Vec<D> r = nb.points.reflect[nb.list.index[k]];

@@ -2,6 +2,7 @@
 // The viscous term div tau of Eq. (2)-(3) in its two forms (notes §4), for D = 2 and 3.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "isph/model/numerics.hpp"
@@ -22,6 +23,9 @@ template <int D>
 struct ViscousWorkspace {
   std::vector<Mat<D>> grad_u;
   std::vector<Mat<D>> stress;  // tau_i = mu_i (G_i + G_i^T); an image's is built from grad_u, stress_at
+  // A distributed run's refresh of the copies' entries of a field from their owners, between the passes
+  // (stepping/rank_exchange.hpp); none on one process.
+  std::function<void(std::vector<Mat<D>>&)> refresh_copies;
 };
 
 // Nested form: corrected divergence of tau, each row of tau a vector field; the workspace holds grad u and

@@ -11,7 +11,7 @@ void blend_phases(const Neighbourhood<D>& nb, const Kernel<D>& colour_kernel, co
                   Blending viscosity_blending, Blending density_blending, ParticleSet<D>& particles) {
   const auto& phase = particles.phase;
   colour_kernel.visit([&](const auto& kernel) {
-    for_each_particle(nb.points.n_real, [&](std::size_t i) {
+    for_each_particle(nb.list.rows(), [&](std::size_t i) {
       double all = 0.0, solid = 0.0, solid_rho = 0.0, solid_mu = 0.0;
       // A row of fluid points only has c = 0 whatever its weights: the kernel is evaluated on the others.
       const bool meets_solid =

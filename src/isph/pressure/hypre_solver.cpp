@@ -9,6 +9,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -62,17 +63,28 @@ class HypreBiCGSTAB final : public LinearSolver {
     }
   }
 
+  // The distributed run's solve: `rows` numbers the rows of every rank of `comm` (hypre_solver.hpp).
+  HypreBiCGSTAB(MPI_Comm comm, const GlobalRows& rows, double tolerance, int max_iterations, int reuse,
+                AmgSmoother smoother)
+      : HypreBiCGSTAB(tolerance, max_iterations, reuse, 1, smoother, false) {
+    comm_ = comm;
+    rows_ = &rows;
+  }
+
   SolveReport solve(const CsrMatrix& A, const Vector& b, Vector& x) override {
     const int n = A.rows();
-    if (b.norm() == 0.0) {
+    if (over_ranks(b.squaredNorm(), MPI_SUM) == 0.0) {
       x.setZero();
       return {true, 0, 0.0};
     }
-    if (!system_ || n != size_) {
+    // The whole system's size, this rank's first row and its count of rows.
+    const std::array<int, 3> shape = rows_ ? std::array<int, 3>{rows_->total, rows_->first, rows_->count}
+                                           : std::array<int, 3>{n, 0, ranks_ ? ranks_->first_row(1, n) : n};
+    // A new system, and so a new hierarchy, where any rank's rows changed: the ranks decide together.
+    if (!system_ || over_ranks(shape != shape_ ? 1.0 : 0.0, MPI_MAX) > 0.0) {
       system_.reset();
-      system_ = std::make_unique<HypreSystem>(ranks_ ? ranks_->comm() : MPI_COMM_WORLD, n, 0,
-                                              ranks_ ? ranks_->first_row(1, n) : n);
-      size_ = n;
+      system_ = std::make_unique<HypreSystem>(ranks_ ? ranks_->comm() : comm_, shape[0], shape[1], shape[2]);
+      shape_ = shape;
     }
     std::optional<HelperWatchdog::Solve> watched;  // from the first message to a helper to the last
     if (ranks_) {
@@ -80,7 +92,8 @@ class HypreBiCGSTAB final : public LinearSolver {
       release_idle_threads();
       ranks_->send_rows(A, b);
     }
-    system_->set_rows({A.row_start.data(), A.column.data(), A.value.data()});
+    if (rows_) global_columns(A, *rows_, global_column_);
+    system_->set_rows({A.row_start.data(), rows_ ? global_column_.data() : A.column.data(), A.value.data()});
     std::copy_n(b.data(), system_->count(), system_->b());
 
     guess_ = x;
@@ -124,8 +137,13 @@ class HypreBiCGSTAB final : public LinearSolver {
     SolveReport report = system_->solve(tolerance_);
     std::copy_n(system_->x(), system_->count(), x.data());
     if (ranks_) ranks_->receive_solution(x);
-    report.converged = report.converged && x.allFinite();
+    report.converged = report.converged && over_ranks(x.allFinite() ? 1.0 : 0.0, MPI_MIN) == 1.0;
     return report;
+  }
+  // A distributed run's sum or extremum of v over the ranks (every rank must decide alike); v itself on one.
+  double over_ranks(double v, MPI_Op op) const {
+    if (rows_) MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, op, comm_);
+    return v;
   }
 
   double tolerance_;
@@ -133,7 +151,10 @@ class HypreBiCGSTAB final : public LinearSolver {
   int max_reuse_;  // steps on one AMG hierarchy at the most
   AmgSmoother smoother_;
   bool keep_setup_matrix_;  // for a checkpoint (make_linear_solver)
-  int size_ = 0;
+  std::array<int, 3> shape_{};  // the system's (size, first row, rows) here
+  MPI_Comm comm_ = MPI_COMM_SELF;  // this process alone (a distributed run's: all its ranks)
+  const GlobalRows* rows_ = nullptr;  // a distributed run's numbering, or none
+  std::vector<std::int32_t> global_column_;
   std::unique_ptr<SolverRanks> ranks_;   // the helper ranks, if any (declared first: destroyed last)
   std::unique_ptr<HypreSystem> system_;  // this process's rows, reused while the size stays
   Vector guess_;
@@ -141,6 +162,11 @@ class HypreBiCGSTAB final : public LinearSolver {
 };
 
 }  // namespace
+
+std::unique_ptr<LinearSolver> make_distributed_hypre_solver(MPI_Comm comm, const GlobalRows& rows, double tolerance,
+                                                            int max_iterations, int amg_reuse, AmgSmoother smoother) {
+  return std::make_unique<HypreBiCGSTAB>(comm, rows, tolerance, max_iterations, amg_reuse, smoother);
+}
 
 std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterations, int amg_reuse,
                                                 int ranks, AmgSmoother smoother, bool keep_setup_matrix) {

@@ -3,11 +3,25 @@
 
 #include "isph/pressure/linear_solver.hpp"
 
+#ifdef ISPH_HAVE_HYPRE
+#include <mpi.h>
+
+#include "isph/pressure/global_rows.hpp"
+#endif
+
 namespace isph {
 
 // BiCGSTAB preconditioned by one BoomerAMG V-cycle (hypre), on `ranks` MPI ranks (1: this process only);
 // throws InputError if isph was built without hypre.
 std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterations, int amg_reuse, int ranks,
                                                 AmgSmoother smoother, bool keep_setup_matrix);
+
+#ifdef ISPH_HAVE_HYPRE
+// The same solve over the ranks of `comm` of a distributed run: each rank gives the rows of its own
+// particles with columns in its local numbering, which `rows` renumbers (kept up to date by the caller, who
+// owns it; pressure/global_rows.hpp), and b and x of its own rows. Every rank calls solve together.
+std::unique_ptr<LinearSolver> make_distributed_hypre_solver(MPI_Comm comm, const GlobalRows& rows, double tolerance,
+                                                            int max_iterations, int amg_reuse, AmgSmoother smoother);
+#endif
 
 }  // namespace isph

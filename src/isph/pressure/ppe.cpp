@@ -40,19 +40,22 @@ std::int32_t distinct_columns(const NeighbourList<D>& list, const Points<D>& poi
 
 template <int D>
 double pressure_source(const Neighbourhood<D>& nb, const Correction<D>& c, const std::vector<Vec<D>>& u_star,
-                       double dt, std::int32_t pinned, Eigen::VectorXd& rhs, DensityRelaxation relaxation) {
+                       double dt, std::int32_t pinned, Eigen::VectorXd& rhs, DensityRelaxation relaxation,
+                       const OverRanks* ranks) {
   const std::size_t n = nb.list.rows();
   for_each_particle(n, [&](std::size_t i) { rhs[i] = -divergence(nb, c, u_star, i) / dt; });  // Eq. (15)
-  const double divergence_max = dt * max_over(n, [&](std::size_t i) { return std::abs(rhs[i]); });
+  const double divergence_max =
+      dt * max_over_ranks(ranks, max_over(n, [&](std::size_t i) { return std::abs(rhs[i]); }));
   if (relaxation.alpha > 0.0)  // lap(p)/rho = div u*/dt + alpha (1 - psi/psi_0)/(dt tau), after Asai et al.
     for_each_particle(n, [&](std::size_t i) {
       if (relaxation.phase && (*relaxation.phase)[i] != fluid_phase) return;
       rhs[i] -= relaxation.alpha * (1.0 - nb.psi[i] / relaxation.psi_0) / (dt * relaxation.time);
     });
-  const double volume = sum_over(n, [&](std::size_t i) { return 1.0 / nb.psi[i]; });
-  const double mean = sum_over(n, [&](std::size_t i) { return rhs[i] / nb.psi[i]; }) / volume;
+  const double volume = sum_over_ranks(ranks, sum_over(n, [&](std::size_t i) { return 1.0 / nb.psi[i]; }));
+  const double mean =
+      sum_over_ranks(ranks, sum_over(n, [&](std::size_t i) { return rhs[i] / nb.psi[i]; })) / volume;
   for_each_particle(n, [&](std::size_t i) { rhs[i] -= mean; });
-  rhs[pinned] = 0.0;
+  if (pinned >= 0) rhs[pinned] = 0.0;
   return divergence_max;
 }
 
@@ -119,9 +122,9 @@ void PressureSystem::assemble(const Neighbourhood<D>& nb, const Correction<D>& c
 
 
 template double pressure_source(const Neighbourhood<2>&, const Correction<2>&, const std::vector<Vec<2>>&, double,
-                                std::int32_t, Eigen::VectorXd&, DensityRelaxation);
+                                std::int32_t, Eigen::VectorXd&, DensityRelaxation, const OverRanks*);
 template double pressure_source(const Neighbourhood<3>&, const Correction<3>&, const std::vector<Vec<3>>&, double,
-                                std::int32_t, Eigen::VectorXd&, DensityRelaxation);
+                                std::int32_t, Eigen::VectorXd&, DensityRelaxation, const OverRanks*);
 template void PressureSystem::assemble(const Neighbourhood<2>&, const Correction<2>&, const std::vector<double>&,
                                        double, std::int32_t);
 template void PressureSystem::assemble(const Neighbourhood<3>&, const Correction<3>&, const std::vector<double>&,

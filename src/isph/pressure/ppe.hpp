@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "isph/core/over_ranks.hpp"
 #include "isph/operators/operators.hpp"
 #include "isph/pressure/csr_matrix.hpp"
 
@@ -28,11 +29,12 @@ struct DensityRelaxation {
 // The right-hand side of Eq. (15), -div u* / dt, less alpha (1 - psi_i/psi_0) / (dt tau) at the fluid's
 // particles where density relaxation is on, with its volume-weighted mean removed so that the pinned row (set
 // to p = 0) absorbs only what is left of the inconsistency of the singular Neumann problem. Returns the
-// largest |div u*|.
+// largest |div u*|. In a distributed run (`ranks`) the rows are this rank's own particles', the mean and the
+// largest value those of all ranks, and `pinned` -1 where the pinned particle is another rank's.
 template <int D>
 double pressure_source(const Neighbourhood<D>& nb, const Correction<D>& c, const std::vector<Vec<D>>& u_star,
                        double dt, std::int32_t pinned, Eigen::VectorXd& rhs,
-                       DensityRelaxation relaxation = {});
+                       DensityRelaxation relaxation = {}, const OverRanks* ranks = nullptr);
 
 class PressureSystem {
  public:

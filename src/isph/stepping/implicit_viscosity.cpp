@@ -70,7 +70,7 @@ struct Preconditioner {
 template <int D>
 void PairwiseStepMatrix<D>::assemble(const Neighbourhood<D>& nb, const Correction<D>& c, const ViscousTerm& term,
                                      const std::vector<double>& mu, const std::vector<double>& scale) {
-  const std::size_t n = nb.points.n_real;
+  const std::size_t n = nb.list.rows();
   const auto longest = static_cast<std::size_t>(
       max_over(n, [&](std::size_t i) { return static_cast<double>(nb.list.end(i) - nb.list.begin(i)); }) + 1.0);
   scratch_.resize(static_cast<std::size_t>(thread_count()));
@@ -129,7 +129,7 @@ template <int D>
 void StiffBlock<D>::assemble(const Neighbourhood<D>& nb, const Correction<D>& c, const ViscousTerm& term,
                              const std::vector<double>& mu, const std::vector<double>& scale, double threshold,
                              std::size_t max_members) {
-  const std::size_t n = nb.points.n_real;
+  const std::size_t n = nb.list.rows();
   resize_for_overwrite(stiffness_, n);
   for_each_particle(n, [&](std::size_t i) {  // s_i max_j mu_j over the row
     double mu_max = 0.0;

@@ -49,20 +49,26 @@ Vec<D> top_centre(const Domain<D>& d) {
 }
 
 template <int D>
-Simulation<D>::Simulation(Model<D> model) : Simulation(std::move(model), std::nullopt) {}
+Simulation<D>::Simulation(Model<D> model) : Simulation(std::move(model), std::nullopt, nullptr) {}
 
 template <int D>
 Simulation<D>::Simulation(Model<D> model, State<D> state)
-    : Simulation(std::move(model), std::optional<State<D>>(std::move(state))) {}
+    : Simulation(std::move(model), std::optional<State<D>>(std::move(state)), nullptr) {}
 
 template <int D>
-Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed)
+Simulation<D>::Simulation(Model<D> model, std::unique_ptr<RankExchange<D>> ranks)
+    : Simulation(std::move(model), std::nullopt, std::move(ranks)) {}
+
+template <int D>
+Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed, std::unique_ptr<RankExchange<D>> ranks)
     : model_(std::move(model)),
+      ranks_(std::move(ranks)),
       walls_(std::make_unique<MirrorBox<D>>(model_.domain)),
-      solver_(make_linear_solver(model_.numerics.ppe_solver, model_.numerics.ppe_tolerance,
-                                 model_.numerics.ppe_max_iterations, model_.numerics.ppe_amg_reuse,
-                                 model_.numerics.ppe_ranks, model_.numerics.ppe_smoother,
-                                 model_.output.checkpoints)),
+      solver_(ranks_ ? (refuse_what_is_not_distributed(), ranks_->pressure_solver(model_.numerics))
+                     : make_linear_solver(model_.numerics.ppe_solver, model_.numerics.ppe_tolerance,
+                                          model_.numerics.ppe_max_iterations, model_.numerics.ppe_amg_reuse,
+                                          model_.numerics.ppe_ranks, model_.numerics.ppe_smoother,
+                                          model_.output.checkpoints)),
       kernel_(model_.numerics.kernel, model_.h()),
       colour_kernel_(model_.numerics.colour_kernel, model_.h()),
       viscous_{model_.numerics.viscous_operator, model_.numerics.viscosity_blending, laplacian_eta2(),
@@ -91,7 +97,6 @@ Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed)
     state_.bodies.resize(model_.bodies.size());
   }
   const StepProgress rest("setting up the bodies and the workspace");
-  const std::size_t n = particles.size();
   bodies_.set_up(state_, resumed.has_value());
   if (!resumed) {
     if (!model_.initial.at_rest()) set_initial_velocity();
@@ -102,15 +107,26 @@ Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed)
   // The bodies' state at the start of the step: advance() sets it every step; a phase called on its own (a
   // benchmark's) reads it as the state the simulation starts from, its initial motion included.
   bodies_.start_step(state_);
+  if (ranks_) ranks_->keep_share(particles);
   const auto pinned = std::find(particles.id.begin(), particles.id.end(), state_.pinned_id);
-  if (pinned == particles.id.end())
+  if (pinned == particles.id.end() && !ranks_)
     throw InputError(fmt::format("the state has no particle {} (the pressure reference)", state_.pinned_id));
-  pinned_ = static_cast<std::int32_t>(pinned - particles.id.begin());
+  pinned_ = pinned == particles.id.end() ? -1 : static_cast<std::int32_t>(pinned - particles.id.begin());
+  if (ranks_)
+    viscous_workspace_.refresh_copies = [this](std::vector<Mat<D>>& field) { ranks_->refresh(field); };
 
   const double s = kernel_.support();
   lattice_psi_ = lattice_number_density(kernel_, model_.dx());
   grid_.reset(filled<D>(-s), make_vec<D>([&](int k) { return model_.domain.length(k) + s; }), s, 2);
   points_.reset(particles.position);
+  size_workspace();
+}
+
+// The step's vectors: one entry per particle of the set (own and copies), the pressure system's per row.
+template <int D>
+void Simulation<D>::size_workspace() {
+  const std::size_t n = state_.particles.size();
+  const auto rows = static_cast<Eigen::Index>(own());
   u_star_.resize(n);
   u_new_.resize(n);
   shift_.resize(n);
@@ -119,9 +135,37 @@ Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed)
     wall_term_.resize(n);
     viscous_scale_.resize(n);
   }
-  rhs_.setZero(static_cast<Eigen::Index>(n));
-  p_.setZero(static_cast<Eigen::Index>(n));
+  if (rhs_.size() != rows) rhs_.setZero(rows);
+  if (p_.size() != rows) p_.setZero(rows);
   if (model_.numerics.projection == Projection::incremental) pressure_increment_.resize(n);
+}
+
+template <int D>
+void Simulation<D>::refuse_what_is_not_distributed() const {
+  const auto& num = model_.numerics;
+  auto refuse = [](std::string_view what) {
+    throw InputError(fmt::format("{}: not yet on several MPI ranks; run this case without mpirun", what));
+  };
+  if (!model_.bodies.empty()) refuse("[[bodies]] (the bodies' sums over the ranks are not built)");
+  if (num.viscous_step == ViscousStep::backward_euler) refuse("numerics.viscous_step = \"implicit\"");
+  if (num.projection == Projection::incremental) refuse("numerics.projection = \"incremental\"");
+  if (model_.output.checkpoints) refuse("output.checkpoints (set it to false)");
+  if (num.ppe_ranks > 1)
+    throw InputError("numerics.ppe_ranks: under mpirun -np N the pressure is solved on the run's own N ranks; "
+                     "remove numerics.ppe_ranks");
+}
+
+template <int D>
+void Simulation<D>::distribute() {
+  ranks_->gather_own(state_.particles);
+  reorder_by_cell();
+  ranks_->build_halo(state_.particles, kernel_.support());
+  size_workspace();
+}
+
+template <int D>
+void Simulation<D>::refresh(std::initializer_list<std::string_view> fields) {
+  if (ranks_) ranks_->refresh(state_.particles, std::span<const std::string_view>(fields.begin(), fields.size()));
 }
 
 // The initial velocity of the case's expressions (with [physical]: of x L, divided by U); the bodies take the
@@ -153,6 +197,7 @@ void Simulation<D>::reorder_by_cell() {
     if constexpr (std::is_same_v<T, std::int32_t>) permute(field, order_, scratch_int_);
   });
   bodies_.collect_members(state_);
+  pinned_ = -1;  // another rank's, in a distributed run
   for (std::size_t i = 0; i < particles.size(); ++i)
     if (particles.id[i] == state_.pinned_id) pinned_ = static_cast<std::int32_t>(i);
 }
@@ -160,9 +205,13 @@ void Simulation<D>::reorder_by_cell() {
 template <int D>
 void Simulation<D>::find_neighbours() {
   ScopedTimer timer(times_.neighbours);
-  std::copy(state_.particles.position.begin(), state_.particles.position.end(), points_.position.begin());
+  const auto& x = state_.particles.position;
+  if (points_.n_real == x.size())
+    std::copy(x.begin(), x.end(), points_.position.begin());
+  else  // a distributed run's own particles and copies, their count new each step
+    points_.reset(x);
   walls_->add_images(points_, kernel_.support());
-  neighbours_.build(points_, kernel_, grid_);
+  neighbours_.build(points_, kernel_, grid_, own());
   viscous_.find_wall_band(neighbourhood());
 }
 
@@ -171,24 +220,27 @@ void Simulation<D>::update_phases() {
   ScopedTimer timer(times_.operators);
   const Neighbourhood<D> nb = neighbourhood();
   auto& particles = state_.particles;
-  for_each_particle(points_.n_real,
-                    [&](std::size_t i) { particles.number_density[i] = number_density(nb, i); });
+  for_each_particle(own(), [&](std::size_t i) { particles.number_density[i] = number_density(nb, i); });
+  refresh({"number_density"});
   point_volumes(points_, particles.number_density, point_volumes_);
   compute_correction(nb, model_.numerics.tensor_det_min, correction_);
   const auto& num = model_.numerics;
   blend_phases(nb, colour_kernel_, model_.bodies, num.viscosity_blending, num.density_blending, particles);
+  refresh({"colour", "density", "viscosity"});
 }
 
 template <int D>
 StepBounds Simulation<D>::step_bounds() const {
   const auto& p = state_.particles;
-  const std::size_t n = p.size();
+  const std::size_t n = own();
+  const OverRanks* ranks = ranks_.get();
   StepBounds b;
-  b.u_max = max_over(n, [&](std::size_t i) { return norm(p.velocity[i]); });
-  b.force_max = max_over(n, [&](std::size_t i) { return norm(model_.forcing.acceleration(p.density[i])); });
-  b.fluid_rho_over_mu_min = min_over(n, [&](std::size_t i) {
+  b.u_max = max_over_ranks(ranks, max_over(n, [&](std::size_t i) { return norm(p.velocity[i]); }));
+  b.force_max = max_over_ranks(
+      ranks, max_over(n, [&](std::size_t i) { return norm(model_.forcing.acceleration(p.density[i])); }));
+  b.fluid_rho_over_mu_min = min_over_ranks(ranks, min_over(n, [&](std::size_t i) {
     return p.is_solid(i) ? std::numeric_limits<double>::infinity() : p.density[i] / p.viscosity[i];
-  });
+  }));
   return b;
 }
 
@@ -203,7 +255,7 @@ ViscousSolveReport Simulation<D>::predict(double dt) {
   const auto& rho = state_.particles.density;
   auto& div_tau = state_.particles.div_tau;
   const double re = model_.fluid.reynolds;
-  const std::size_t n = state_.particles.size();
+  const std::size_t n = own();
   auto body_force = [&](std::size_t i) { return model_.forcing.acceleration(rho[i]); };
 
   const bool increment = model_.numerics.projection == Projection::incremental;
@@ -285,9 +337,11 @@ template <int D>
 void Simulation<D>::assemble_pressure(double dt, double& divergence_max) {
   const Neighbourhood<D> nb = neighbourhood();
   ScopedTimer timer(times_.assembly);
+  if (ranks_) ranks_->refresh(u_star_);  // the divergence reads the copies' u*
   divergence_max = isph::pressure_source(nb, correction_, u_star_, dt, pinned_, rhs_,
                                          {model_.numerics.density_relaxation, lattice_psi_, model_.h(),
-                                          &state_.particles.phase});
+                                          &state_.particles.phase},
+                                         ranks_.get());
   ppe_.assemble(nb, correction_, state_.particles.density, laplacian_eta2(), pinned_);
 }
 
@@ -298,12 +352,13 @@ SolveReport Simulation<D>::solve_pressure() {
   const bool increment = model_.numerics.projection == Projection::incremental;
   auto& unknown = increment ? pressure_increment_ : state_.particles.pressure;
   ScopedTimer timer(times_.solve);
+  const std::size_t n = own();
   if (increment)
     p_.setZero();
   else
-    for (std::size_t i = 0; i < unknown.size(); ++i) p_[i] = unknown[i];  // warm start
+    for (std::size_t i = 0; i < n; ++i) p_[i] = unknown[i];  // warm start
   const SolveReport report = solver_->solve(ppe_.matrix(), rhs_, p_);
-  for (std::size_t i = 0; i < unknown.size(); ++i) unknown[i] = p_[i];
+  for (std::size_t i = 0; i < n; ++i) unknown[i] = p_[i];
   return report;
 }
 
@@ -313,7 +368,7 @@ void Simulation<D>::apply_pressure(const std::vector<double>& f, const std::vect
                                    std::vector<Vec<D>>& after, double dt) {
   const Neighbourhood<D> nb = neighbourhood();
   const auto& rho = state_.particles.density;
-  for_each_particle(after.size(), [&](std::size_t i) {
+  for_each_particle(own(), [&](std::size_t i) {
     after[i] = before[i] - (dt / rho[i]) * gradient(nb, correction_, f, i);  // Eq. (16)
   });
   bodies_.add_pressure_loads(state_, after, before, dt);
@@ -326,8 +381,9 @@ void Simulation<D>::correct(double dt) {
   ScopedTimer timer(times_.operators);
   auto& p = state_.particles;
   const bool increment = model_.numerics.projection == Projection::incremental;
+  refresh({"pressure"});  // the gradient reads the copies' pressure
   apply_pressure(increment ? pressure_increment_ : p.pressure, u_star_, u_new_, dt);
-  if (increment) for_each_particle(p.size(), [&](std::size_t i) { p.pressure[i] += pressure_increment_[i]; });
+  if (increment) for_each_particle(own(), [&](std::size_t i) { p.pressure[i] += pressure_increment_[i]; });
   bodies_.project(state_, u_new_, true, state_.time + dt);
 }
 
@@ -339,8 +395,9 @@ std::int64_t Simulation<D>::move(double dt) {
   ScopedTimer timer(times_.operators);
   auto& p = state_.particles;
   std::int64_t reflected = 0;
+  const std::size_t n = own();
 #pragma omp parallel for schedule(static) reduction(+ : reflected)
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     if (p.is_solid(i)) continue;
     p.position[i] += (0.5 * dt) * (p.velocity[i] + u_new_[i]) + shift_[i];
     reflected += walls_->keep_inside(p.position[i]);
@@ -354,14 +411,18 @@ template <int D>
 StepRecord<D> Simulation<D>::advance() {
   const auto& num = model_.numerics;
   const auto& particles = state_.particles;
-  const std::size_t n = particles.size();
+  if (ranks_)
+    distribute();
+  else if (state_.step % num.reorder_interval == 0)
+    reorder_by_cell();
+  const std::size_t n = own();
+  const OverRanks* ranks = ranks_.get();
   auto fail = [this](const std::string& cause) {
     throw NumericalFailure(fmt::format("step {} at t = {:.6g}: {}", state_.step + 1, state_.time, cause));
   };
-  auto largest_speed = [n](const std::vector<Vec<D>>& u) {
-    return max_over(n, [&](std::size_t i) { return norm(u[i]); });
+  auto largest_speed = [n, ranks](const std::vector<Vec<D>>& u) {
+    return max_over_ranks(ranks, max_over(n, [&](std::size_t i) { return norm(u[i]); }));
   };
-  if (state_.step % num.reorder_interval == 0) reorder_by_cell();
   find_neighbours();
   update_phases();
   const StepBounds bounds = step_bounds();
@@ -428,10 +489,10 @@ StepRecord<D> Simulation<D>::advance() {
   record.u_max = u_max_new;
   record.ppe_iterations = solve.iterations;
   record.ppe_residual = solve.residual;
-  record.psi_min = min_over(n, [&](std::size_t i) { return particles.number_density[i]; });
-  record.kinetic_energy = sum_over(n, [&](std::size_t i) {
+  record.psi_min = min_over_ranks(ranks, min_over(n, [&](std::size_t i) { return particles.number_density[i]; }));
+  record.kinetic_energy = sum_over_ranks(ranks, sum_over(n, [&](std::size_t i) {
     return 0.5 * particles.density[i] * norm2(particles.velocity[i]) / particles.number_density[i];
-  });
+  }));
   for (const auto& b : state_.bodies) record.bodies.push_back(b.state);
   record.loads = bodies_.loads();
   record.contacts = bodies_.contact_report().active;

@@ -5,6 +5,7 @@
 // state: two simulations in one process are independent. Written once for D = 2 and 3 and instantiated for
 // both; the run layer picks the dimension a case asks for.
 #include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "isph/pressure/ppe.hpp"
 #include "isph/stepping/body_system.hpp"
 #include "isph/stepping/implicit_viscosity.hpp"
+#include "isph/stepping/rank_exchange.hpp"
 #include "isph/stepping/state.hpp"
 #include "isph/stepping/time_step.hpp"
 
@@ -34,6 +36,10 @@ class Simulation {
   // Continues from a state (a checkpoint's): the case's layout is not built again. InputError where the
   // state does not fit the case (the number of bodies, a body without particles, no pressure reference).
   Simulation(Model<D> model, State<D> state);
+  // One rank of a distributed run (stepping/rank_exchange.hpp): every rank lays out the case alike and keeps
+  // its share; the step then runs over this rank's own particles. InputError for what is not distributed
+  // yet (bodies, the implicit viscous step, the incremental projection, checkpoints, numerics.ppe_ranks).
+  Simulation(Model<D> model, std::unique_ptr<RankExchange<D>> ranks);
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
@@ -43,6 +49,10 @@ class Simulation {
   const Model<D>& model() const { return model_; }
   const State<D>& state() const { return state_; }
   const ParticleSet<D>& particles() const { return state_.particles; }
+  // The particles this process steps: all of them, or in a distributed run the rank's own, the first of
+  // particles() (the halo's copies follow them during a step).
+  std::size_t own() const { return ranks_ ? ranks_->owned() : state_.particles.size(); }
+  const RankExchange<D>* ranks() const { return ranks_.get(); }
   ParticleSet<D>& particles() { return state_.particles; }
   const std::vector<RigidBody<D>>& bodies() const { return state_.bodies; }
   std::vector<RigidBody<D>>& bodies() { return state_.bodies; }  // as particles(): a benchmark puts a state back
@@ -84,7 +94,14 @@ class Simulation {
   std::size_t neighbour_pairs() const { return neighbours_.pairs(); }
 
  private:
-  Simulation(Model<D> model, std::optional<State<D>> resumed);
+  Simulation(Model<D> model, std::optional<State<D>> resumed, std::unique_ptr<RankExchange<D>> ranks);
+  void refuse_what_is_not_distributed() const;
+  void size_workspace();
+  // A distributed run's start of a step: the own particles migrated to their parts, ordered by cell, and the
+  // halo's copies appended.
+  void distribute();
+  // The copies' named fields from their owners (a distributed run; nothing on one process).
+  void refresh(std::initializer_list<std::string_view> fields);
   // eta^2 of Eq. (20), notes §4: 0.01 h^2 by default.
   double laplacian_eta2() const { return model_.numerics.laplacian_eta2 * model_.h() * model_.h(); }
   void set_initial_velocity();
@@ -93,6 +110,7 @@ class Simulation {
   }
 
   Model<D> model_;
+  std::unique_ptr<RankExchange<D>> ranks_;  // the other ranks of a distributed run, or none
   State<D> state_;
   std::unique_ptr<WallModel<D>> walls_;
   std::unique_ptr<LinearSolver> solver_;
@@ -100,7 +118,7 @@ class Simulation {
   ViscousTerm viscous_;
   ImplicitViscosity<D> implicit_viscosity_;
   BodySystem<D> bodies_;
-  std::int32_t pinned_ = 0;  // the index of the particle state_.pinned_id
+  std::int32_t pinned_ = 0;  // the index of the particle state_.pinned_id (-1: another rank's)
   double lattice_psi_ = 1.0;  // psi of the lattice of spacing dx: the density relaxation's target
   PhaseTimes times_;
 

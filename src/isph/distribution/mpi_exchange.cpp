@@ -1,0 +1,80 @@
+#include "isph/distribution/mpi_exchange.hpp"
+
+#include "isph/core/errors.hpp"
+#include "isph/distribution/row_numbering.hpp"
+#include "isph/pressure/hypre_solver.hpp"
+
+namespace isph {
+
+template <int D>
+MpiExchange<D>::MpiExchange(MPI_Comm comm, const Domain<D>& domain, PartitionMethod method)
+    : comm_(comm), domain_(domain), partitioner_(comm, method) {
+  MPI_Comm_rank(comm_, &rank_);
+  MPI_Comm_size(comm_, &ranks_);
+}
+
+template <int D>
+void MpiExchange<D>::keep_share(ParticleSet<D>& particles) {
+  std::vector<std::size_t> kept;  // the share's indices first: the ids move with the other fields
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    if (particles.id[i] % ranks_ == rank_) kept.push_back(i);
+  particles.for_each_field([&](std::string_view, auto& field, bool) {
+    for (std::size_t k = 0; k < kept.size(); ++k) field[k] = field[kept[k]];
+  });
+  particles.resize(kept.size());
+  owned_ = kept.size();
+}
+
+template <int D>
+void MpiExchange<D>::gather_own(ParticleSet<D>& particles) {
+  if (halo_built_) halo_.drop(particles);
+  halo_built_ = false;
+  if (partitions_ > 0) {  // each particle to the part it is in now
+    partitioner_.locate(particles.position, owner_);
+    migrate(particles, owner_, migration_, comm_);
+  }
+  if (partitions_ == 0 || imbalance(particles.size(), comm_) > repartition_threshold) {
+    partitioner_.assign(particles.position, owner_);
+    migrate(particles, owner_, migration_, comm_);
+    ++partitions_;
+  }
+  owned_ = particles.size();
+}
+
+template <int D>
+void MpiExchange<D>::build_halo(ParticleSet<D>& particles, double radius) {
+  // The radius a hair wider: the neighbour list takes a pair by |x_i - x_j'| to an image, the halo by the
+  // periodic separation, which differ in the last bits, and pairs at the support's edge persist (a lattice
+  // translated as a whole keeps them; shifting, unlike the kernel, does not vanish there). A copy too many
+  // meets no row.
+  halo_.build(particles, domain_, radius * (1.0 + 1e-9), comm_);
+  halo_built_ = true;
+  number_rows(halo_, comm_, rows_);
+}
+
+template <int D>
+void MpiExchange<D>::refresh(ParticleSet<D>& particles, std::span<const std::string_view> fields) {
+  halo_.refresh(particles, fields, comm_);
+}
+
+template <int D>
+std::unique_ptr<LinearSolver> MpiExchange<D>::pressure_solver(const Numerics& numerics) {
+  if (numerics.ppe_solver != LinearSolverKind::bicgstab_amg)
+    throw InputError(
+        "numerics.ppe_solver: a run on several MPI ranks solves the pressure with hypre (\"bicgstab-amg\")");
+  return make_distributed_hypre_solver(comm_, rows_, numerics.ppe_tolerance, numerics.ppe_max_iterations,
+                                       numerics.ppe_amg_reuse, numerics.ppe_smoother);
+}
+
+template <int D>
+std::pair<std::size_t, std::size_t> MpiExchange<D>::owned_range() const {
+  unsigned long long mine = owned_, least = 0, most = 0;
+  MPI_Allreduce(&mine, &least, 1, MPI_UNSIGNED_LONG_LONG, MPI_MIN, comm_);
+  MPI_Allreduce(&mine, &most, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, comm_);
+  return {static_cast<std::size_t>(least), static_cast<std::size_t>(most)};
+}
+
+template class MpiExchange<2>;
+template class MpiExchange<3>;
+
+}  // namespace isph

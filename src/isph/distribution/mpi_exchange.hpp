@@ -1,0 +1,61 @@
+#pragma once
+// The other ranks of a distributed run over MPI (stepping/rank_exchange.hpp): Zoltan's parts, the particles
+// migrated to the part they are in at the start of every step and re-partitioned when the imbalance passes
+// the threshold, the halo built again every step (positions move), the pressure rows numbered over the ranks,
+// and the pressure solved by hypre on all ranks.
+#include <mpi.h>
+
+#include "isph/distribution/halo.hpp"
+#include "isph/distribution/migration.hpp"
+#include "isph/distribution/partition.hpp"
+#include "isph/model/boundary.hpp"
+#include "isph/pressure/global_rows.hpp"
+#include "isph/stepping/rank_exchange.hpp"
+
+namespace isph {
+
+template <int D>
+class MpiExchange final : public RankExchange<D> {
+ public:
+  MpiExchange(MPI_Comm comm, const Domain<D>& domain, PartitionMethod method = PartitionMethod::rcb);
+
+  void keep_share(ParticleSet<D>& particles) override;
+  void gather_own(ParticleSet<D>& particles) override;
+  void build_halo(ParticleSet<D>& particles, double radius) override;
+  std::size_t owned() const override { return owned_; }
+  int rank() const override { return rank_; }
+  int ranks() const override { return ranks_; }
+  void refresh(ParticleSet<D>& particles, std::span<const std::string_view> fields) override;
+  void refresh(std::vector<double>& field) override { halo_.refresh(field, comm_); }
+  void refresh(std::vector<Vec<D>>& field) override { halo_.refresh(field, comm_); }
+  void refresh(std::vector<Mat<D>>& field) override { halo_.refresh(field, comm_); }
+  std::unique_ptr<LinearSolver> pressure_solver(const Numerics& numerics) override;
+  std::pair<std::size_t, std::size_t> owned_range() const override;
+
+  double sum(double local) const override { return reduce(local, MPI_SUM); }
+  double max(double local) const override { return reduce(local, MPI_MAX); }
+  double min(double local) const override { return reduce(local, MPI_MIN); }
+
+  // How many times the particles were partitioned anew (the first included).
+  int partitions() const { return partitions_; }
+
+ private:
+  double reduce(double v, MPI_Op op) const {
+    MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, op, comm_);
+    return v;
+  }
+
+  MPI_Comm comm_;
+  int rank_ = 0, ranks_ = 1;
+  Domain<D> domain_;
+  Partitioner<D> partitioner_;
+  int partitions_ = 0;
+  bool halo_built_ = false;
+  std::size_t owned_ = 0;
+  std::vector<int> owner_;
+  MigrationBuffers<D> migration_;
+  Halo<D> halo_;
+  GlobalRows rows_;
+};
+
+}  // namespace isph

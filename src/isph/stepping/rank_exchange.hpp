@@ -1,0 +1,48 @@
+#pragma once
+// What a Simulation asks of the other ranks of a distributed run (src/isph/distribution/ implements it over
+// MPI; docs/decisions.md, "Particles over MPI ranks"). The particle set of a rank holds its own particles,
+// [0, owned()), followed by the halo's copies of other ranks' particles; every sweep runs over the own
+// particles' rows, and what a row reads of a copy is refreshed from its owner before the sweep. A run on one
+// process has no RankExchange, and its step is the one-process step bit for bit.
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "isph/core/over_ranks.hpp"
+#include "isph/core/vec.hpp"
+#include "isph/model/numerics.hpp"
+#include "isph/particles/particle_set.hpp"
+#include "isph/pressure/linear_solver.hpp"
+
+namespace isph {
+
+template <int D>
+class RankExchange : public OverRanks {
+ public:
+  // Of a layout that every rank made alike, keeps this rank's share (ids rank, rank + ranks, ...), which the
+  // first gather_own partitions.
+  virtual void keep_share(ParticleSet<D>& particles) = 0;
+  // Drops the copies, re-partitions where the parts' imbalance passes the threshold (and at the first call),
+  // and sends each particle to its owner: afterwards `particles` holds this rank's own particles alone.
+  virtual void gather_own(ParticleSet<D>& particles) = 0;
+  // Appends the copies of the particles of other ranks within `radius` of one of the own ones, every field.
+  virtual void build_halo(ParticleSet<D>& particles, double radius) = 0;
+  virtual std::size_t owned() const = 0;  // this rank's own particles, the first of the set
+  virtual int rank() const = 0;
+  virtual int ranks() const = 0;
+  // The named fields of the copies again from their owners.
+  virtual void refresh(ParticleSet<D>& particles, std::span<const std::string_view> fields) = 0;
+  // A field kept beside the particle set: its copies' entries (it holds owned() or more entries on entry).
+  virtual void refresh(std::vector<double>& field) = 0;
+  virtual void refresh(std::vector<Vec<D>>& field) = 0;
+  virtual void refresh(std::vector<Mat<D>>& field) = 0;
+  // The pressure solve over every rank's rows: the matrix a rank gives it has the rows of its own particles
+  // and their columns in its local numbering (own particles and copies), as PressureSystem assembles them.
+  virtual std::unique_ptr<LinearSolver> pressure_solver(const Numerics& numerics) = 0;
+  // The smallest and largest count of own particles over the ranks.
+  virtual std::pair<std::size_t, std::size_t> owned_range() const = 0;
+};
+
+}  // namespace isph

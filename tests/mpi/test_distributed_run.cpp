@@ -1,0 +1,158 @@
+// Whole steps of a fluid on the ranks it is started on (CTest: mpiexec -np 2 and -np 3): the same case
+// stepped by this process alone (the one-process Simulation, on every rank) and by all ranks together (one
+// Simulation per rank with its MpiExchange: migration, halo, the pressure rows on every rank). After the
+// steps each particle's position, velocity and pressure, found by id, and the step records must be the
+// one-process run's to the effect of the pressure tolerance; every particle is some rank's, once.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "isph/cases/case_file.hpp"
+#include "isph/distribution/mpi_exchange.hpp"
+#include "isph/stepping/simulation.hpp"
+#include "ranks.hpp"
+
+namespace isph {
+namespace {
+
+using test::max_over_ranks;
+using test::rank_of;
+using test::ranks_of;
+
+struct Flow {
+  const char* name;  // cases/verification/<name>.toml
+  std::vector<std::string> overrides;
+  int steps;
+};
+
+template <int D>
+Model<D> model_of(const Flow& flow, std::vector<std::string> more = {}) {
+  std::vector<std::string> overrides = flow.overrides;
+  overrides.push_back("output.checkpoints=false");
+  overrides.insert(overrides.end(), more.begin(), more.end());
+  return read_case_file<D>(std::string(ISPH_SOURCE_DIR) + "/cases/verification/" + flow.name + ".toml",
+                           overrides);
+}
+
+// How far one run is from another after the same steps, each particle found by id: the largest distance
+// (in dx), velocity difference (of the reference's largest speed) and pressure difference (of its largest
+// |p|), over the particles `run` steps; and of the last step records, the time and the kinetic energy.
+struct Departure {
+  double position = 0.0, velocity = 0.0, pressure = 0.0, time = 0.0, kinetic_energy = 0.0;
+};
+
+template <int D>
+Departure departure(const Simulation<D>& run, const StepRecord<D>& run_record, const Simulation<D>& reference,
+                    const StepRecord<D>& reference_record) {
+  const ParticleSet<D>& ref = reference.particles();
+  std::vector<std::size_t> index_of(ref.size());
+  double u_max = 0.0, p_max = 0.0;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    index_of[ref.id[i]] = i;
+    u_max = std::max(u_max, norm(ref.velocity[i]));
+    p_max = std::max(p_max, std::abs(ref.pressure[i]));
+  }
+  const ParticleSet<D>& mine = run.particles();
+  const Domain<D>& domain = reference.model().domain;
+  Departure d;
+  for (std::size_t i = 0; i < run.own(); ++i) {
+    const std::size_t j = index_of[mine.id[i]];
+    d.position = std::max(d.position, norm(domain.separation(mine.position[i], ref.position[j])));
+    d.velocity = std::max(d.velocity, norm(mine.velocity[i] - ref.velocity[j]));
+    d.pressure = std::max(d.pressure, std::abs(mine.pressure[i] - ref.pressure[j]));
+  }
+  d.position = max_over_ranks(d.position) / reference.model().dx();
+  d.velocity = max_over_ranks(d.velocity) / u_max;
+  d.pressure = max_over_ranks(d.pressure) / p_max;
+  d.time = std::abs(run_record.t / reference_record.t - 1.0);
+  d.kinetic_energy = std::abs(run_record.kinetic_energy / reference_record.kinetic_energy - 1.0);
+  return d;
+}
+
+std::string text(const Departure& d) {
+  char line[200];
+  std::snprintf(line, sizeof line, "position %.1e dx, velocity %.1e, pressure %.1e, time %.1e, kinetic energy %.1e",
+                d.position, d.velocity, d.pressure, d.time, d.kinetic_energy);
+  return line;
+}
+
+// The flow stepped by this process alone and by all ranks together; the distributed run must hold every
+// particle once and depart from the one-process run by no more than the pressure tolerance allows. Its solve
+// (another preconditioner, another partition) stops anywhere below the relative residual 1e-8 of
+// numerics.ppe_tolerance, so its pressure may differ by about that much a step: the bounds are 1e-5 of the
+// largest |p| and dx, 1e-6 of the largest speed, 1e-8 in time and kinetic energy, ten times what 2 and 3
+// ranks gave at the most (Taylor-Green: 2e-7, 1e-6 dx, 1e-7, 2e-10, 4e-10). Where a rounding-level change
+// decides something discrete the bound is ten times the departure of a one-process run solved to 1e-10
+// from the one solved to 1e-8 instead: on couette_3d's lattice, translated as a whole, pairs stay at the
+// kernel support's edge, where the shifting term does not vanish, and a last-bit change of a position takes
+// one in or out of a row (1.3e-4 dx at step 4 by either change, 1e-3 dx by step 10; its pressure, 1e-3 of
+// the speed squared, is noise).
+template <int D>
+void expect_rank_independent(const Flow& flow) {
+  const Model<D> model = model_of<D>(flow);
+  Simulation<D> one(model), finer(model_of<D>(flow, {"numerics.ppe_tolerance=1e-10"}));
+  Simulation<D> part(model, std::make_unique<MpiExchange<D>>(MPI_COMM_WORLD, model.domain));
+  StepRecord<D> one_record, finer_record, part_record;
+  for (int s = 0; s < flow.steps; ++s) {
+    one_record = one.advance();
+    finer_record = finer.advance();
+    part_record = part.advance();
+  }
+  // Every particle is one rank's, once.
+  std::vector<int> held(one.particles().size(), 0);
+  for (std::size_t i = 0; i < part.own(); ++i) ++held[part.particles().id[i]];
+  MPI_Allreduce(MPI_IN_PLACE, held.data(), static_cast<int>(held.size()), MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_EQ(std::count(held.begin(), held.end(), 1), static_cast<std::ptrdiff_t>(held.size()));
+  const auto [least, most] = part.ranks()->owned_range();
+  EXPECT_GT(least, 0u);
+
+  const Departure ranks = departure(part, part_record, one, one_record);
+  const Departure tolerance = departure(finer, finer_record, one, one_record);
+  if (rank_of() == 0)
+    std::printf("[ %s, %d steps, %d ranks (own particles %zu-%zu) ]\n  ranks from one process: %s\n"
+                "  1e-10 from 1e-8 on one process: %s\n",
+                flow.name, flow.steps, ranks_of(), least, most, text(ranks).c_str(), text(tolerance).c_str());
+  auto bound = [](double fixed, double effect) { return std::max(fixed, 10.0 * effect); };
+  EXPECT_LE(ranks.position, bound(1e-5, tolerance.position));
+  EXPECT_LE(ranks.velocity, bound(1e-6, tolerance.velocity));
+  EXPECT_LE(ranks.pressure, bound(1e-5, tolerance.pressure));
+  EXPECT_LE(ranks.time, bound(1e-8, tolerance.time));
+  EXPECT_LE(ranks.kinetic_energy, bound(1e-8, tolerance.kinetic_energy));
+}
+
+TEST(DistributedRun, TaylorGreenIn2dPeriodicWithShifting) {
+  expect_rank_independent<2>({"taylor_green", {"numerics.resolution=24"}, 20});
+}
+
+TEST(DistributedRun, PoiseuilleIn2dBetweenWallsWithTheNestedViscousForm) {
+  expect_rank_independent<2>({"poiseuille", {"numerics.resolution=16", "numerics.viscous_operator=\"nested\""}, 20});
+}
+
+TEST(DistributedRun, CouetteIn3dBetweenMovingWalls) {
+  expect_rank_independent<3>({"couette_3d", {"numerics.resolution=16"}, 10});
+}
+
+TEST(DistributedRun, BeltramiIn3dTriplyPeriodic) {
+  expect_rank_independent<3>({"beltrami", {"numerics.resolution=12"}, 10});
+}
+
+TEST(DistributedRun, BodiesAreRefusedWithTheReason) {
+  const Model<2> model = model_of<2>({"jeffery", {}, 0});
+  try {
+    Simulation<2> part(model, std::make_unique<MpiExchange<2>>(MPI_COMM_WORLD, model.domain));
+    ADD_FAILURE() << "a case with bodies ran on several ranks";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("[[bodies]]"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace isph
+
+int main(int argc, char** argv) { return isph::test::run_tests_on_ranks(argc, argv); }
