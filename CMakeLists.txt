@@ -67,20 +67,24 @@ else()
   message(STATUS "isph: hypre not found; numerics.ppe_solver = \"bicgstab-amg\" is unavailable")
 endif()
 
-# The particles over MPI ranks (issue 26): Zoltan's partitions, migration and halos, and the pressure rows
-# numbered over the ranks for hypre (src/isph/distribution/). Optional, and not yet used by the solver; built
-# where MPI, hypre and Debian's Zoltan (libtrilinos-zoltan-dev) are.
+# The particles over MPI ranks (issue 26): Zoltan's partitions, migration and halos, the pressure rows
+# numbered over the ranks, and the exchange a distributed Simulation steps with (src/isph/distribution/),
+# so that `mpirun -np N isph run CASE` runs on N ranks. Part of isph_core where MPI, hypre and Debian's
+# Zoltan (libtrilinos-zoltan-dev) are found (ISPH_HAVE_DISTRIBUTION); not in the fuzz build.
 find_path(ZOLTAN_INCLUDE_DIR zoltan.h PATH_SUFFIXES trilinos)
 find_library(ZOLTAN_LIBRARY NAMES trilinos_zoltan zoltan)
+set(ISPH_DISTRIBUTION OFF)
 if(MPI_CXX_FOUND AND ZOLTAN_INCLUDE_DIR AND ZOLTAN_LIBRARY AND HYPRE_LIBRARY AND HYPRE_INCLUDE_DIR
    AND NOT ISPH_FUZZ)
   message(STATUS "isph: Zoltan found: ${ZOLTAN_LIBRARY}")
+  set(ISPH_DISTRIBUTION ON)
   file(GLOB ISPH_DISTRIBUTED_SOURCES CONFIGURE_DEPENDS src/isph/distribution/*.cpp)
-  add_library(isph_distributed STATIC ${ISPH_DISTRIBUTED_SOURCES})
-  target_include_directories(isph_distributed SYSTEM PRIVATE ${ZOLTAN_INCLUDE_DIR} PUBLIC ${HYPRE_INCLUDE_DIR})
-  target_link_libraries(isph_distributed PUBLIC isph_core MPI::MPI_CXX ${HYPRE_LIBRARY} PRIVATE ${ZOLTAN_LIBRARY})
+  target_sources(isph_core PRIVATE ${ISPH_DISTRIBUTED_SOURCES})
+  target_include_directories(isph_core SYSTEM PRIVATE ${ZOLTAN_INCLUDE_DIR} PUBLIC ${HYPRE_INCLUDE_DIR})
+  target_link_libraries(isph_core PUBLIC MPI::MPI_CXX ${HYPRE_LIBRARY} PRIVATE ${ZOLTAN_LIBRARY})
+  target_compile_definitions(isph_core PUBLIC ISPH_HAVE_DISTRIBUTION)
 else()
-  message(STATUS "isph: MPI, hypre or Zoltan not found; the distribution layer (isph_distributed) is not built")
+  message(STATUS "isph: MPI, hypre or Zoltan not found; isph runs on one process only")
 endif()
 
 add_executable(isph src/app/main.cpp)

@@ -19,13 +19,13 @@ isph_test_dir(unit unit)
 isph_test_dir(runs run)
 
 # tests/mpi/test_*.cpp: the distribution layer on 2 and 3 MPI ranks (label "mpi"), each file its own main
-# (MPI_Init, GoogleTest, MPI_Finalize); built where isph_distributed is (MPI and Zoltan found).
-if(TARGET isph_distributed)
+# (MPI_Init, GoogleTest, MPI_Finalize); built where isph has the distribution (MPI, hypre and Zoltan found).
+if(ISPH_DISTRIBUTION)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/test_*.cpp)
   foreach(source ${sources})
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE isph_distributed GTest::gtest)
+    target_link_libraries(${name} PRIVATE isph_core GTest::gtest)
     foreach(ranks 2 3)
       add_test(NAME ${name}.np${ranks}
                COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${MPIEXEC_PREFLAGS}
@@ -35,6 +35,11 @@ if(TARGET isph_distributed)
                            ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
     endforeach()
   endforeach()
+  # isph run under mpiexec as a user starts it: the answer, the outputs, a failure and a killed rank.
+  add_test(NAME RunOnRanks.np2
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/run_on_ranks.py --isph $<TARGET_FILE:isph>
+                   --mpiexec ${MPIEXEC_EXECUTABLE} --source ${CMAKE_SOURCE_DIR})
+  set_tests_properties(RunOnRanks.np2 PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 300)
 endif()
 
 # The verification tooling (tools/verify.py, `make verify`) on synthetic output: its VTU reader, the exact

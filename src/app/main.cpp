@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -18,6 +19,9 @@
 #include "isph/cases/case_file.hpp"
 #include "isph/core/errors.hpp"
 #include "isph/core/stop_request.hpp"
+#ifdef ISPH_HAVE_DISTRIBUTION
+#include "isph/distribution/mpi_exchange.hpp"
+#endif
 #include "isph/output/body_means.hpp"
 #include "isph/output/output_directory.hpp"
 #include "isph/restart/resume.hpp"
@@ -133,8 +137,26 @@ void print_summary(const isph::RunSummary<D>& s, const isph::Model<D>& c, const 
   fmt::print("  wall time {:.1f} s, {:.3g} particle-steps/s, {:.1f} PPE iterations per step\n",
              s.wall_seconds, s.particle_steps_per_second, s.ppe_iterations_mean);
   fmt::print("  output in {}\n", dir.string());
-  if (s.status == "interrupted")
+  if (s.status == "interrupted" && s.ranks > 1)
+    fmt::print("  stopped by signal {} (on {} ranks no checkpoint is written yet)\n", s.signal, s.ranks);
+  else if (s.status == "interrupted")
     fmt::print("  stopped by signal {} after a checkpoint; continue with: isph resume {}\n", s.signal, dir.string());
+}
+
+// Whether this process prints the run's summary: this process alone, or rank 0 of those mpirun started.
+bool first_rank() {
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK"})
+    if (const char* rank = std::getenv(name)) return std::atoi(rank) == 0;
+  return true;
+}
+
+// A rank's own error (not the numerical failure or the bad input that every rank meets alike) leaves the
+// others waiting in the next exchange: it ends them all, with this status.
+int end_every_rank(int status) {
+#ifdef ISPH_HAVE_DISTRIBUTION
+  if (isph::started_on_several_ranks()) MPI_Abort(MPI_COMM_WORLD, status);
+#endif
+  return status;
 }
 
 // isph check (the case's size against this machine) or isph run, for a case of D dimensions.
@@ -157,7 +179,7 @@ int check_or_run(const isph::Model<D>& c, bool check_only, const std::string& ca
   options.case_text.assign(std::istreambuf_iterator<char>(text), {});
   options.overrides = overrides;
   const auto s = isph::run_case(c, options);
-  print_summary(s, c, options.directory);
+  if (first_rank()) print_summary(s, c, options.directory);
   return s.signal ? 128 + s.signal : 0;
 }
 
@@ -231,6 +253,6 @@ int main(int argc, char** argv) {
     return exit_numerical;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "isph: error: %s\n", e.what());
-    return exit_input;
+    return end_every_rank(exit_input);
   }
 }

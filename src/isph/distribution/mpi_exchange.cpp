@@ -1,10 +1,26 @@
 #include "isph/distribution/mpi_exchange.hpp"
 
+#include <cstdlib>
+
 #include "isph/core/errors.hpp"
 #include "isph/distribution/row_numbering.hpp"
 #include "isph/pressure/hypre_solver.hpp"
+#include "isph/pressure/hypre_system.hpp"
 
 namespace isph {
+
+bool started_on_several_ranks() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
+    const char* size = std::getenv(name);
+    if (size && std::atoi(size) > 1) {
+      ensure_mpi();
+      int ranks = 1;
+      MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+      return ranks > 1;
+    }
+  }
+  return false;
+}
 
 template <int D>
 MpiExchange<D>::MpiExchange(MPI_Comm comm, const Domain<D>& domain, PartitionMethod method)
@@ -27,8 +43,7 @@ void MpiExchange<D>::keep_share(ParticleSet<D>& particles) {
 
 template <int D>
 void MpiExchange<D>::gather_own(ParticleSet<D>& particles) {
-  if (halo_built_) halo_.drop(particles);
-  halo_built_ = false;
+  drop_copies(particles);
   if (partitions_ > 0) {  // each particle to the part it is in now
     partitioner_.locate(particles.position, owner_);
     migrate(particles, owner_, migration_, comm_);

@@ -14,6 +14,11 @@
 
 namespace isph {
 
+// Whether this process is one of several ranks that mpirun, mpiexec or srun started (their environment says
+// so: Open MPI's OMPI_COMM_WORLD_SIZE or PMI's PMI_SIZE), MPI then initialised: a run is then distributed
+// over MPI_COMM_WORLD.
+bool started_on_several_ranks();
+
 template <int D>
 class MpiExchange final : public RankExchange<D> {
  public:
@@ -21,6 +26,10 @@ class MpiExchange final : public RankExchange<D> {
 
   void keep_share(ParticleSet<D>& particles) override;
   void gather_own(ParticleSet<D>& particles) override;
+  void drop_copies(ParticleSet<D>& particles) override {
+    if (halo_built_) halo_.drop(particles);
+    halo_built_ = false;
+  }
   void build_halo(ParticleSet<D>& particles, double radius) override;
   std::size_t owned() const override { return owned_; }
   int rank() const override { return rank_; }

@@ -75,6 +75,8 @@ struct RunSummary {
   std::optional<std::int64_t> resumed_from;  // the step of the checkpoint this leg of the run started from
   std::int64_t particles = 0;
   std::int64_t solid_particles = 0;
+  int ranks = 1;  // MPI ranks of a distributed run, and the fewest and most particles a rank owned at the end
+  std::int64_t rank_particles_min = 0, rank_particles_max = 0;
   double resolution = 0.0;
   double reynolds = 0.0;
   std::optional<PhysicalScales> physical;  // the scales of a case written in physical units: x L, u U, t L/U

@@ -145,6 +145,8 @@ std::string summary_json(const RunSummary<D>& s) {
   key("resumed_from_step", s.resumed_from ? fmt::format("{}", *s.resumed_from) : "null");
   key("particles", fmt::format("{}", s.particles));
   key("solid_particles", fmt::format("{}", s.solid_particles));
+  key("ranks", fmt::format("{}", s.ranks));
+  key("rank_particles", fmt::format("[{}, {}]", s.rank_particles_min, s.rank_particles_max));
   key("resolution", json_number(s.resolution));
   key("reynolds", json_number(s.reynolds));
   key("scales", json_scales(s.physical, s.dimension));

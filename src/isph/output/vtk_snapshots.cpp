@@ -68,7 +68,8 @@ std::string vtu_text(const ParticleSet<D>& particles, double t) {
          vtk_file_end("UnstructuredGrid");
 }
 
-VtkSeries::VtkSeries(const std::filesystem::path& output_dir) : series_(output_dir, "particles", "vtu") {}
+VtkSeries::VtkSeries(const std::filesystem::path& output_dir, int part, int parts)
+    : series_(output_dir, "particles", "vtu", part, parts) {}
 
 template <int D>
 std::filesystem::path VtkSeries::write(const ParticleSet<D>& particles, double t) {

@@ -19,8 +19,9 @@ std::string vtu_text(const ParticleSet<D>& particles, double t);
 
 class VtkSeries {
  public:
-  // Creates output_dir/snapshots/ (and output_dir) if needed.
-  explicit VtkSeries(const std::filesystem::path& output_dir);
+  // Creates output_dir/snapshots/ (and output_dir) if needed; a distributed run's rank writes part `part`
+  // of `parts` (PvdSeries).
+  explicit VtkSeries(const std::filesystem::path& output_dir, int part = 0, int parts = 1);
 
   // Writes output_dir/snapshots/particles_NNNNN.vtu (NNNNN = the number of snapshots before this one), then
   // rewrites output_dir/particles.pvd to list every snapshot so far. Both files are written to a temporary

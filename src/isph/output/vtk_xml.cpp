@@ -86,35 +86,36 @@ std::string vtk_data_array(std::string_view type, std::string_view name, int com
       name_attr, components, block);
 }
 
-PvdSeries::PvdSeries(const std::filesystem::path& output_dir, std::string_view name,
-                     std::string_view extension)
-    : dir_(output_dir), path_(output_dir / fmt::format("{}.pvd", name)), name_(name), extension_(extension) {
+PvdSeries::PvdSeries(const std::filesystem::path& output_dir, std::string_view name, std::string_view extension,
+                     int part, int parts)
+    : dir_(output_dir),
+      path_(output_dir / fmt::format("{}.pvd", name)),
+      name_(name),
+      extension_(extension),
+      part_(part),
+      parts_(parts) {
   std::filesystem::create_directories(dir_ / "snapshots");
 }
 
-std::string PvdSeries::file_name(std::size_t k) const {
-  return fmt::format("snapshots/{}_{:05d}.{}", name_, k, extension_);
+std::string PvdSeries::file_name(std::size_t k, int part) const {
+  return parts_ > 1 ? fmt::format("snapshots/{}_{:05d}_{:04d}.{}", name_, k, part, extension_)
+                    : fmt::format("snapshots/{}_{:05d}.{}", name_, k, extension_);
 }
 
 void PvdSeries::resume(const std::vector<double>& times) {
-  entries_.clear();
-  for (double t : times) entries_.push_back({t, file_name(entries_.size())});
-  for (std::size_t k = entries_.size(); std::filesystem::remove(dir_ / file_name(k)); ++k) {
+  times_ = times;
+  for (std::size_t k = times_.size(); std::filesystem::remove(dir_ / file_name(k, part_)); ++k) {
   }
-  write_file_atomically(path_, text());
+  if (part_ == 0) write_file_atomically(path_, text());
 }
 
-std::vector<double> PvdSeries::times() const {
-  std::vector<double> t;
-  for (const Entry& e : entries_) t.push_back(e.t);
-  return t;
-}
+std::vector<double> PvdSeries::times() const { return times_; }
 
 std::filesystem::path PvdSeries::write_next(const std::string& text, double t) {
-  const std::string file = file_name(entries_.size());
+  const std::string file = file_name(times_.size(), part_);
   write_file_atomically(dir_ / file, text);
-  entries_.push_back({t, file});
-  write_file_atomically(path_, this->text());
+  times_.push_back(t);
+  if (part_ == 0) write_file_atomically(path_, this->text());
   return dir_ / file;
 }
 
@@ -123,10 +124,10 @@ std::string PvdSeries::text() const {
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
       "  <Collection>\n";
-  for (const Entry& e : entries_) {
-    fmt::format_to(std::back_inserter(out), "    <DataSet timestep=\"{:.10g}\" part=\"0\" file=\"{}\"/>\n",
-                   e.t, e.file);
-  }
+  for (std::size_t k = 0; k < times_.size(); ++k)
+    for (int part = 0; part < parts_; ++part)
+      fmt::format_to(std::back_inserter(out), "    <DataSet timestep=\"{:.10g}\" part=\"{}\" file=\"{}\"/>\n",
+                     times_[k], part, file_name(k, part));
   return out + "  </Collection>\n</VTKFile>\n";
 }
 

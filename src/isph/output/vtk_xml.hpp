@@ -41,10 +41,14 @@ template <int D>
 std::string vtk_xyz_block(const std::vector<Vec<D>>& values);
 
 // A ParaView series: output_dir/<name>.pvd listing every file added, rewritten atomically at each addition.
+// A distributed run's series has one part per rank: rank r writes its own file of each step,
+// <name>_NNNNN_RRRR.<extension>, and part 0 the .pvd, which lists every part's file at each time
+// (ParaView shows the parts of a time together).
 class PvdSeries {
  public:
   // output_dir/<name>.pvd, listing output_dir/snapshots/<name>_NNNNN.<extension> (the folder is created).
-  PvdSeries(const std::filesystem::path& output_dir, std::string_view name, std::string_view extension);
+  PvdSeries(const std::filesystem::path& output_dir, std::string_view name, std::string_view extension,
+            int part = 0, int parts = 1);
 
   // Writes `text` as the next file of the series (NNNNN = the number written before) and rewrites the .pvd
   // to list it at time t; both atomically, so that they are always complete. Returns the file's path.
@@ -55,20 +59,18 @@ class PvdSeries {
   void resume(const std::vector<double>& times);
   std::vector<double> times() const;
 
-  std::size_t size() const { return entries_.size(); }
+  std::size_t size() const { return times_.size(); }
   const std::filesystem::path& path() const { return path_; }
 
  private:
-  struct Entry {
-    double t;
-    std::string file;  // relative to the .pvd's folder
-  };
   std::string text() const;
-  std::string file_name(std::size_t k) const;  // of the k-th file, relative to the .pvd's folder
+  // Of the k-th file of a part, relative to the .pvd's folder.
+  std::string file_name(std::size_t k, int part) const;
 
   std::filesystem::path dir_, path_;
   std::string name_, extension_;
-  std::vector<Entry> entries_;
+  int part_, parts_;
+  std::vector<double> times_;
 };
 
 }  // namespace isph

@@ -28,6 +28,9 @@
 #include "isph/stepping/body_outlines.hpp"
 #include "isph/restart/run_progress.hpp"
 #include "isph/stepping/simulation.hpp"
+#ifdef ISPH_HAVE_DISTRIBUTION
+#include "isph/distribution/mpi_exchange.hpp"
+#endif
 
 namespace isph {
 
@@ -72,6 +75,17 @@ void draw_plots(const std::filesystem::path& dir) {
   if (std::system(command.c_str()) != 0) std::fprintf(stderr, "isph: plotting failed: %s\n", command.c_str());
 }
 
+// The case's Simulation: on this process alone, or, where mpirun started several ranks, this rank's share of
+// a distributed run (docs/decisions.md, "Particles over MPI ranks").
+template <int D>
+std::unique_ptr<Simulation<D>> make_simulation(const Model<D>& c) {
+#ifdef ISPH_HAVE_DISTRIBUTION
+  if (started_on_several_ranks())
+    return std::make_unique<Simulation<D>>(c, std::make_unique<MpiExchange<D>>(MPI_COMM_WORLD, c.domain));
+#endif
+  return std::make_unique<Simulation<D>>(c);
+}
+
 // One leg of a run, from its initial state or from a checkpoint, with the outputs it writes. The bodies'
 // figures beside the snapshots are their outlines in 2D and their surfaces in 3D; the paper's observables
 // (the crossing, the drift) are 2D alone so far.
@@ -82,6 +96,10 @@ class RunLoop {
       : c_(c), options_(options), start_(Clock::now()), last_checkpoint_(start_) {
     std::filesystem::create_directories(options_.directory);
     const bool resumed = from.has_value();
+#ifdef ISPH_HAVE_DISTRIBUTION
+    if (resumed && started_on_several_ranks())
+      throw InputError("isph resume: not yet on several MPI ranks; resume the run without mpirun");
+#endif
     if (resumed) {
       progress_ = from->progress;
       overrides_ = from->case_of.overrides;
@@ -90,14 +108,25 @@ class RunLoop {
       sim_->restore_solver(from->solver);
     } else {
       overrides_ = options_.overrides;
-      std::filesystem::remove(options_.directory / "summary.json");  // an earlier run's, if any
-      if (!options_.case_text.empty())
-        write_file_atomically(options_.directory / "case.toml", options_.case_text);
-      sim_ = std::make_unique<Simulation<D>>(c_);
+      sim_ = make_simulation(c_);
+      // A distributed run's files that are one for the run are rank 0's; each rank writes its snapshots.
+      if (const RankExchange<D>* ranks = sim_->ranks()) {
+        lead_ = ranks->rank() == 0;
+        summary_.ranks = ranks->ranks();
+        if (lead_ && c_.output.checkpoints)
+          std::fprintf(stderr, "isph: on %d MPI ranks no checkpoints are written yet (output.checkpoints)\n",
+                       ranks->ranks());
+      }
+      if (lead_) {
+        std::filesystem::remove(options_.directory / "summary.json");  // an earlier run's, if any
+        if (!options_.case_text.empty())
+          write_file_atomically(options_.directory / "case.toml", options_.case_text);
+      }
     }
     t_start_ = sim_->time();
     summary_.case_name = c_.name;
-    summary_.particles = static_cast<std::int64_t>(sim_->particles().size());
+    summary_.particles = static_cast<std::int64_t>(
+        sum_over_ranks(sim_->ranks(), static_cast<double>(sim_->particles().size())));
     for (const auto& b : sim_->bodies()) summary_.solid_particles += static_cast<std::int64_t>(b.members.size());
     summary_.resolution = c_.numerics.resolution;
     summary_.reynolds = c_.fluid.reynolds;
@@ -106,11 +135,15 @@ class RunLoop {
     const auto at = [&](double bytes) {
       return resumed ? std::optional<std::uintmax_t>(static_cast<std::uintmax_t>(bytes)) : std::nullopt;
     };
-    history_.emplace(options_.directory / "history.csv", c_.bodies.size(),
-                     static_cast<std::size_t>(c_.output.history_bodies), at(progress_.history_bytes));
+    if (lead_)
+      history_.emplace(options_.directory / "history.csv", c_.bodies.size(),
+                       static_cast<std::size_t>(c_.output.history_bodies), at(progress_.history_bytes));
     if (!c_.bodies.empty()) bodies_csv_.emplace(options_.directory / "bodies.csv", at(progress_.bodies_bytes));
     if (c_.output.snapshot_interval > 0.0 || c_.output.crossing_height) {
-      snapshots_.emplace(options_.directory);
+      if (const RankExchange<D>* ranks = sim_->ranks())
+        snapshots_.emplace(options_.directory, ranks->rank(), ranks->ranks());
+      else
+        snapshots_.emplace(options_.directory);
       if (!c_.bodies.empty()) {
         figures_.emplace(*sim_);
         figure_series_.emplace(options_.directory);
@@ -154,9 +187,10 @@ class RunLoop {
       while (sim_->time() < c_.numerics.end_time - 1e-12 &&
              (c_.numerics.max_steps == 0 || sim_->steps() < c_.numerics.max_steps)) {
         step();
-        if (const int signal = stop_signal()) {
+        // Every rank of a distributed run stops at the same step: at the first rank's signal.
+        if (const int signal = static_cast<int>(max_over_ranks(sim_->ranks(), stop_signal()))) {
           summary_.signal = signal;
-          checkpoint();
+          if (checkpoints()) checkpoint();
           finish("interrupted");
           return summary_;
         }
@@ -170,12 +204,12 @@ class RunLoop {
     } catch (const std::runtime_error& e) {  // an output that cannot be written (a full disk): keep the rest
       summary_.failure = e.what();
       try {
-        finish("failed");
+        finish("failed", false);
       } catch (const std::exception&) {  // the summary cannot be written either: the files keep what stands
       }
       throw;
     }
-    if (c_.output.checkpoints && last_checkpoint_step_ != sim_->steps()) checkpoint();
+    if (checkpoints() && last_checkpoint_step_ != sim_->steps()) checkpoint();
     finish("completed");
     return summary_;
   }
@@ -187,8 +221,10 @@ class RunLoop {
 
   bool periodic_snapshots() const { return snapshots_ && c_.output.snapshot_interval > 0.0; }
 
+  bool checkpoints() const { return c_.output.checkpoints && !sim_->ranks(); }
+
   bool checkpoint_due() const {
-    if (!c_.output.checkpoints) return false;
+    if (!checkpoints()) return false;
     const double wall = c_.output.checkpoint_wall_interval;
     return sim_->time() >= progress_.next_checkpoint - 1e-9 || (wall > 0.0 && seconds_since(last_checkpoint_) >= wall);
   }
@@ -197,7 +233,7 @@ class RunLoop {
     const StepRecord<D> r = sim_->advance();
     {
       ScopedTimer timer(output_time_.output);
-      history_->write(r);
+      if (history_) history_->write(r);
       if (bodies_csv_ && r.t >= progress_.next_bodies_row - 1e-9) {
         bodies_csv_->write(r);
         if (c_.output.bodies_interval > 0.0) progress_.next_bodies_row = next_after(r.t, c_.output.bodies_interval);
@@ -212,7 +248,7 @@ class RunLoop {
       write_snapshot();
       progress_.next_snapshot = next_after(sim_->time(), c_.output.snapshot_interval);
     }
-    if (options_.progress && seconds_since(last_progress_) > c_.output.progress_interval) {
+    if (lead_ && options_.progress && seconds_since(last_progress_) > c_.output.progress_interval) {
       print_progress(r, c_.numerics.end_time, seconds_since(start_), t_start_);
       last_progress_ = Clock::now();
     }
@@ -245,7 +281,8 @@ class RunLoop {
     // so that writing output never changes the solution.
     auto& p = sim_->particles().pressure;
     kept_pressure_.assign(p.begin(), p.end());
-    const double mean = std::accumulate(p.begin(), p.end(), 0.0) / static_cast<double>(p.size());
+    const double mean = sum_over_ranks(sim_->ranks(), std::accumulate(p.begin(), p.end(), 0.0)) /
+                        sum_over_ranks(sim_->ranks(), static_cast<double>(p.size()));
     for (double& v : p) v -= mean;
     snapshots_->write(sim_->particles(), sim_->time());
     p.swap(kept_pressure_);
@@ -279,7 +316,8 @@ class RunLoop {
     for (std::size_t k = checkpoints_kept; k < kept.size(); ++k) std::filesystem::remove(kept[k]);
   }
 
-  void finish(const std::string& status) {
+  // `together`: every rank of a distributed run ends here alike (not after one rank's own error).
+  void finish(const std::string& status, bool together = true) {
     summary_.status = status;
     summary_.steps = sim_->steps();
     summary_.end_time = sim_->time();
@@ -305,6 +343,14 @@ class RunLoop {
     }
     summary_.times = progress_.times + sim_->times();
     summary_.times.output += output_time_.output;
+    summary_.rank_particles_min = summary_.rank_particles_max =
+        static_cast<std::int64_t>(sim_->particles().size());
+    if (const RankExchange<D>* ranks = together ? sim_->ranks() : nullptr) {
+      const auto [least, most] = ranks->owned_range();
+      summary_.rank_particles_min = static_cast<std::int64_t>(least);
+      summary_.rank_particles_max = static_cast<std::int64_t>(most);
+    }
+    if (!lead_) return;
     write_summary_json(options_.directory / "summary.json", summary_);
     if (options_.progress) std::fputc('\n', stderr);
     print_phase_times(summary_.times, summary_.wall_seconds);
@@ -315,6 +361,7 @@ class RunLoop {
   const RunOptions& options_;
   Clock::time_point start_, last_checkpoint_, last_progress_ = Clock::now();
   std::unique_ptr<Simulation<D>> sim_;
+  bool lead_ = true;  // writes the run's own files: this process alone, or rank 0 of a distributed run
   std::vector<std::string> overrides_;
   RunSummary<D> summary_;
   RunProgress progress_;

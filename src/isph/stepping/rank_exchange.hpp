@@ -27,6 +27,8 @@ class RankExchange : public OverRanks {
   // Drops the copies, re-partitions where the parts' imbalance passes the threshold (and at the first call),
   // and sends each particle to its owner: afterwards `particles` holds this rank's own particles alone.
   virtual void gather_own(ParticleSet<D>& particles) = 0;
+  // Drops the copies (a no-op without them): `particles` holds this rank's own particles alone.
+  virtual void drop_copies(ParticleSet<D>& particles) = 0;
   // Appends the copies of the particles of other ranks within `radius` of one of the own ones, every field.
   virtual void build_halo(ParticleSet<D>& particles, double radius) = 0;
   virtual std::size_t owned() const = 0;  // this rank's own particles, the first of the set

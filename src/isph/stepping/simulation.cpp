@@ -149,7 +149,6 @@ void Simulation<D>::refuse_what_is_not_distributed() const {
   if (!model_.bodies.empty()) refuse("[[bodies]] (the bodies' sums over the ranks are not built)");
   if (num.viscous_step == ViscousStep::backward_euler) refuse("numerics.viscous_step = \"implicit\"");
   if (num.projection == Projection::incremental) refuse("numerics.projection = \"incremental\"");
-  if (model_.output.checkpoints) refuse("output.checkpoints (set it to false)");
   if (num.ppe_ranks > 1)
     throw InputError("numerics.ppe_ranks: under mpirun -np N the pressure is solved on the run's own N ranks; "
                      "remove numerics.ppe_ranks");
@@ -418,6 +417,7 @@ StepRecord<D> Simulation<D>::advance() {
   const std::size_t n = own();
   const OverRanks* ranks = ranks_.get();
   auto fail = [this](const std::string& cause) {
+    if (ranks_) ranks_->drop_copies(state_.particles);  // what a failed run writes is its own particles
     throw NumericalFailure(fmt::format("step {} at t = {:.6g}: {}", state_.step + 1, state_.time, cause));
   };
   auto largest_speed = [n, ranks](const std::vector<Vec<D>>& u) {
@@ -498,6 +498,7 @@ StepRecord<D> Simulation<D>::advance() {
   record.contacts = bodies_.contact_report().active;
   record.contact_substeps = bodies_.contact_report().substeps;
   record.gap_min = closest.gap;
+  if (ranks_) ranks_->drop_copies(state_.particles);  // between steps a rank holds its own particles alone
   return record;
 }
 

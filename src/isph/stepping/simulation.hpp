@@ -38,7 +38,8 @@ class Simulation {
   Simulation(Model<D> model, State<D> state);
   // One rank of a distributed run (stepping/rank_exchange.hpp): every rank lays out the case alike and keeps
   // its share; the step then runs over this rank's own particles. InputError for what is not distributed
-  // yet (bodies, the implicit viscous step, the incremental projection, checkpoints, numerics.ppe_ranks).
+  // yet (bodies, the implicit viscous step, the incremental projection, numerics.ppe_ranks). Between steps
+  // particles() holds the rank's own particles alone.
   Simulation(Model<D> model, std::unique_ptr<RankExchange<D>> ranks);
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
