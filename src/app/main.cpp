@@ -145,7 +145,7 @@ void print_summary(const isph::RunSummary<D>& s, const isph::Model<D>& c, const 
 
 // Whether this process prints the run's summary: this process alone, or rank 0 of those mpirun started.
 bool first_rank() {
-  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK"})
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK", "SLURM_PROCID"})
     if (const char* rank = std::getenv(name)) return std::atoi(rank) == 0;
   return true;
 }

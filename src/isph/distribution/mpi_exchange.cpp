@@ -10,16 +10,17 @@
 namespace isph {
 
 bool started_on_several_ranks() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
-    const char* size = std::getenv(name);
-    if (size && std::atoi(size) > 1) {
-      ensure_mpi();
-      int ranks = 1;
-      MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-      return ranks > 1;
-    }
-  }
-  return false;
+  static const bool several = [] {
+    bool launched = std::getenv("PMIX_RANK") != nullptr;
+    for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_NTASKS"})
+      if (const char* size = std::getenv(name)) launched = launched || std::atoi(size) > 1;
+    if (!launched) return false;
+    ensure_mpi();  // a process inside a Slurm allocation but not started by srun is one rank of its own
+    int ranks = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    return ranks > 1;
+  }();
+  return several;
 }
 
 template <int D>
