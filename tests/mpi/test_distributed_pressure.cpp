@@ -31,24 +31,15 @@
 namespace isph {
 namespace {
 
+using test::box;
+using test::Dimensions;
 using test::max_over_ranks;
 using test::rank_of;
 using test::ranks_of;
 using test::sum_over_ranks;
 
-// The box: 2D 2 x 1 periodic in x, 3D 1 x 1.5 x 0.75 periodic in y, still walls elsewhere; dx = 1/24 (2D,
-// 48 x 24 = 1,152 particles) and 1/12 (3D, 12 x 18 x 9 = 1,944); the quintic kernel with h = dx.
-template <int D>
-Domain<D> box() {
-  Domain<D> domain;
-  if constexpr (D == 2)
-    domain = Domain<2>(2.0, 1.0);
-  else
-    domain = Domain<3>(1.0, 1.5, 0.75);
-  const int periodic = D == 2 ? 0 : 1;
-  domain.sides[low_side(periodic)].kind = domain.sides[high_side(periodic)].kind = SideKind::periodic;
-  return domain;
-}
+// The box (test::box: walls but for one periodic axis); dx = 1/24 (2D, 48 x 24 = 1,152 particles) and 1/12
+// (3D, 12 x 18 x 9 = 1,944); the quintic kernel with h = dx.
 template <int D>
 constexpr double dx = D == 2 ? 1.0 / 24 : 1.0 / 12;
 
@@ -190,7 +181,6 @@ std::vector<std::pair<std::int32_t, double>> entries(const CsrMatrix& A, std::si
 
 template <class T>
 class DistributedPressure : public ::testing::Test {};
-using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
 TYPED_TEST_SUITE(DistributedPressure, Dimensions);
 
 TYPED_TEST(DistributedPressure, RanksRowsAreTheOneRankMatrixRowForRow) {

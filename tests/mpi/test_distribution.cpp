@@ -25,23 +25,10 @@ namespace {
 
 using test::rank_of;
 using test::ranks_of;
+using test::box;
+using test::Dimensions;
 using test::sum_over_ranks;
 
-// The box and its one periodic axis: 2D 2 x 1, periodic in x; 3D 1 x 1.5 x 0.75, periodic in y. Along the
-// periodic (and longest) axis RCB cuts first, so the parts at its two ends meet across the periodic side.
-template <int D>
-Domain<D> box() {
-  Domain<D> domain;
-  int periodic = 0;
-  if constexpr (D == 2) {
-    domain = Domain<2>(2.0, 1.0);
-  } else {
-    domain = Domain<3>(1.0, 1.5, 0.75);
-    periodic = 1;
-  }
-  domain.sides[low_side(periodic)].kind = domain.sides[high_side(periodic)].kind = SideKind::periodic;
-  return domain;
-}
 // The cloud: uniform random points, or a lattice (many equal coordinates for RCB's cuts, and many pairs at
 // exactly the radius, which the halo's strict rule leaves out on both sides of the comparison).
 enum class Cloud { random, lattice };
@@ -239,7 +226,6 @@ double overlap_of_boxes(const std::vector<Vec<D>>& positions) {
 
 template <class T>
 class Distribution : public ::testing::Test {};
-using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
 TYPED_TEST_SUITE(Distribution, Dimensions);
 
 TYPED_TEST(Distribution, PartsAreBalancedAndHoldEveryParticle) {
