@@ -127,7 +127,8 @@ void expect_rank_independent(const Flow& flow) {
 }
 
 TEST(DistributedRun, TaylorGreenIn2dPeriodicWithShifting) {
-  expect_rank_independent<2>({"taylor_green", {"numerics.resolution=24"}, 20});
+  // Regrouped every 5 steps (migration and reordering), as a run does every reorder_interval steps.
+  expect_rank_independent<2>({"taylor_green", {"numerics.resolution=24", "numerics.reorder_interval=5"}, 20});
 }
 
 TEST(DistributedRun, PoiseuilleIn2dBetweenWallsWithTheNestedViscousForm) {
@@ -139,7 +140,7 @@ TEST(DistributedRun, CouetteIn3dBetweenMovingWalls) {
 }
 
 TEST(DistributedRun, BeltramiIn3dTriplyPeriodic) {
-  expect_rank_independent<3>({"beltrami", {"numerics.resolution=12"}, 10});
+  expect_rank_independent<3>({"beltrami", {"numerics.resolution=12", "numerics.reorder_interval=3"}, 10});
 }
 
 TEST(DistributedRun, BodiesAreRefusedWithTheReason) {

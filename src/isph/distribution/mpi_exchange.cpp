@@ -43,8 +43,9 @@ void MpiExchange<D>::keep_share(ParticleSet<D>& particles) {
 }
 
 template <int D>
-void MpiExchange<D>::gather_own(ParticleSet<D>& particles) {
+void MpiExchange<D>::gather_own(ParticleSet<D>& particles, bool regroup) {
   drop_copies(particles);
+  if (partitions_ > 0 && !regroup) return;
   if (partitions_ > 0) {  // each particle to the part it is in now
     partitioner_.locate(particles.position, owner_);
     migrate(particles, owner_, migration_, comm_);

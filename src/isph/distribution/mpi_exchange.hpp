@@ -25,7 +25,7 @@ class MpiExchange final : public RankExchange<D> {
   MpiExchange(MPI_Comm comm, const Domain<D>& domain, PartitionMethod method = PartitionMethod::rcb);
 
   void keep_share(ParticleSet<D>& particles) override;
-  void gather_own(ParticleSet<D>& particles) override;
+  void gather_own(ParticleSet<D>& particles, bool regroup) override;
   void drop_copies(ParticleSet<D>& particles) override {
     if (halo_built_) halo_.drop(particles);
     halo_built_ = false;

@@ -156,8 +156,10 @@ void Simulation<D>::refuse_what_is_not_distributed() const {
 
 template <int D>
 void Simulation<D>::distribute() {
-  ranks_->gather_own(state_.particles);
-  reorder_by_cell();
+  // As a reordering: the particles sent to their parts and ordered by cell every reorder_interval steps.
+  const bool regroup = state_.step % model_.numerics.reorder_interval == 0;
+  ranks_->gather_own(state_.particles, regroup);
+  if (regroup) reorder_by_cell();
   ranks_->build_halo(state_.particles, kernel_.support());
   size_workspace();
 }

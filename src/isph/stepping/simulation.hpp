@@ -98,8 +98,8 @@ class Simulation {
   Simulation(Model<D> model, std::optional<State<D>> resumed, std::unique_ptr<RankExchange<D>> ranks);
   void refuse_what_is_not_distributed() const;
   void size_workspace();
-  // A distributed run's start of a step: the own particles migrated to their parts, ordered by cell, and the
-  // halo's copies appended.
+  // A distributed run's start of a step: every reorder_interval steps the own particles migrated to their
+  // parts and ordered by cell; every step the halo's copies appended.
   void distribute();
   // The copies' named fields from their owners (a distributed run; nothing on one process).
   void refresh(std::initializer_list<std::string_view> fields);
