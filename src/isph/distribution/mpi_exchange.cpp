@@ -11,11 +11,11 @@ namespace isph {
 
 bool started_on_several_ranks() {
   static const bool several = [] {
-    bool launched = std::getenv("PMIX_RANK") != nullptr;
-    for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_NTASKS"})
+    bool launched = std::getenv("PMIX_RANK") != nullptr;  // srun --mpi=pmix, or a PMIx launcher
+    for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
       if (const char* size = std::getenv(name)) launched = launched || std::atoi(size) > 1;
     if (!launched) return false;
-    ensure_mpi();  // a process inside a Slurm allocation but not started by srun is one rank of its own
+    ensure_mpi();
     int ranks = 1;
     MPI_Comm_size(MPI_COMM_WORLD, &ranks);
     return ranks > 1;

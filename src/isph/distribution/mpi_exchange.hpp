@@ -15,8 +15,8 @@
 namespace isph {
 
 // Whether this process is one of several ranks that mpirun, mpiexec or srun started: where their environment
-// says so (Open MPI's OMPI_COMM_WORLD_SIZE, PMI's PMI_SIZE, PMIx's PMIX_RANK, Slurm's SLURM_NTASKS), MPI is
-// initialised and MPI_COMM_WORLD asked. A run is then distributed over MPI_COMM_WORLD.
+// says so (Open MPI's OMPI_COMM_WORLD_SIZE, PMI's PMI_SIZE, PMIx's PMIX_RANK), MPI is initialised and
+// MPI_COMM_WORLD asked. A run is then distributed over MPI_COMM_WORLD.
 bool started_on_several_ranks();
 
 template <int D>

@@ -156,6 +156,7 @@ void Simulation<D>::refuse_what_is_not_distributed() const {
 
 template <int D>
 void Simulation<D>::distribute() {
+  ScopedTimer timer(times_.neighbours);  // the halo is the part's neighbours: its time goes with theirs
   // As a reordering: the particles sent to their parts and ordered by cell every reorder_interval steps.
   const bool regroup = state_.step % model_.numerics.reorder_interval == 0;
   ranks_->gather_own(state_.particles, regroup);
