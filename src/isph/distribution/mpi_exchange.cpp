@@ -46,6 +46,7 @@ template <int D>
 void MpiExchange<D>::gather_own(ParticleSet<D>& particles, bool regroup) {
   drop_copies(particles);
   if (partitions_ > 0 && !regroup) return;
+  ScopedTimer timer(times_.migration);
   if (partitions_ > 0) {  // each particle to the part it is in now
     partitioner_.locate(particles.position, owner_);
     migrate(particles, owner_, migration_, comm_);
@@ -64,6 +65,7 @@ void MpiExchange<D>::build_halo(ParticleSet<D>& particles, double radius) {
   // periodic separation, which differ in the last bits, and pairs at the support's edge persist (a lattice
   // translated as a whole keeps them; shifting, unlike the kernel, does not vanish there). A copy too many
   // meets no row.
+  ScopedTimer timer(times_.halo);
   halo_.build(particles, domain_, radius * (1.0 + 1e-9), comm_);
   halo_built_ = true;
   number_rows(halo_, comm_, rows_);
@@ -71,6 +73,7 @@ void MpiExchange<D>::build_halo(ParticleSet<D>& particles, double radius) {
 
 template <int D>
 void MpiExchange<D>::refresh(ParticleSet<D>& particles, std::span<const std::string_view> fields) {
+  ScopedTimer timer(times_.refresh);
   halo_.refresh(particles, fields, comm_);
 }
 

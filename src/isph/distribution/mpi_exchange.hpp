@@ -5,6 +5,7 @@
 // and the pressure solved by hypre on all ranks.
 #include <mpi.h>
 
+#include "isph/core/timer.hpp"
 #include "isph/distribution/halo.hpp"
 #include "isph/distribution/migration.hpp"
 #include "isph/distribution/partition.hpp"
@@ -35,9 +36,10 @@ class MpiExchange final : public RankExchange<D> {
   int rank() const override { return rank_; }
   int ranks() const override { return ranks_; }
   void refresh(ParticleSet<D>& particles, std::span<const std::string_view> fields) override;
-  void refresh(std::vector<double>& field) override { halo_.refresh(field, comm_); }
-  void refresh(std::vector<Vec<D>>& field) override { halo_.refresh(field, comm_); }
-  void refresh(std::vector<Mat<D>>& field) override { halo_.refresh(field, comm_); }
+  void refresh(std::vector<double>& field) override { refresh_field(field); }
+  void refresh(std::vector<Vec<D>>& field) override { refresh_field(field); }
+  void refresh(std::vector<Mat<D>>& field) override { refresh_field(field); }
+  const ExchangeTimes& times() const override { return times_; }
   std::unique_ptr<LinearSolver> pressure_solver(const Numerics& numerics) override;
   std::pair<std::size_t, std::size_t> owned_range() const override;
 
@@ -49,6 +51,11 @@ class MpiExchange final : public RankExchange<D> {
   int partitions() const { return partitions_; }
 
  private:
+  template <class T>
+  void refresh_field(std::vector<T>& field) {
+    ScopedTimer timer(times_.refresh);
+    halo_.refresh(field, comm_);
+  }
   double reduce(double v, MPI_Op op) const {
     MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, op, comm_);
     return v;
@@ -65,6 +72,7 @@ class MpiExchange final : public RankExchange<D> {
   MigrationBuffers<D> migration_;
   Halo<D> halo_;
   GlobalRows rows_;
+  ExchangeTimes times_;
 };
 
 }  // namespace isph

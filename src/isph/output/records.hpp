@@ -35,6 +35,13 @@ struct PhaseTimes {  // wall seconds spent in each phase of the step loop
   double neighbours = 0.0, operators = 0.0, assembly = 0.0, solve = 0.0, output = 0.0;
 };
 
+// A distributed run's exchanges with the other ranks, wall seconds on one rank: the migration to the parts
+// (and the partitions), the halo's builds, and the refreshes of the copies' fields. The first two are part
+// of the neighbours' phase, the refreshes of the phase that asked for each.
+struct ExchangeTimes {
+  double migration = 0.0, halo = 0.0, refresh = 0.0;
+};
+
 // One body's fluid load and motion, time-weighted over the summary's window (output/body_means.hpp).
 template <int D>
 struct BodyMotionMeans {
@@ -77,6 +84,7 @@ struct RunSummary {
   std::int64_t solid_particles = 0;
   int ranks = 1;  // MPI ranks of a distributed run, and the fewest and most particles a rank owned at the end
   std::int64_t rank_particles_min = 0, rank_particles_max = 0;
+  ExchangeTimes exchange;  // rank 0's, in a distributed run
   double resolution = 0.0;
   double reynolds = 0.0;
   std::optional<PhysicalScales> physical;  // the scales of a case written in physical units: x L, u U, t L/U

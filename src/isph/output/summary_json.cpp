@@ -166,6 +166,10 @@ std::string summary_json(const RunSummary<D>& s) {
   key("kinetic_energy", json_number(s.kinetic_energy));
   key("u_max", json_number(s.u_max));
   key("phase_seconds", json_phase_seconds(s.times));
+  if (s.ranks > 1)
+    key("exchange_seconds", fmt::format(R"({{"migration":{},"halo":{},"refresh":{}}})",
+                                        json_number(s.exchange.migration), json_number(s.exchange.halo),
+                                        json_number(s.exchange.refresh)));
   return out + "}\n";
 }
 

@@ -346,6 +346,7 @@ class RunLoop {
     summary_.rank_particles_min = summary_.rank_particles_max =
         static_cast<std::int64_t>(sim_->particles().size());
     if (const RankExchange<D>* ranks = together ? sim_->ranks() : nullptr) {
+      summary_.exchange = ranks->times();
       const auto [least, most] = ranks->owned_range();
       summary_.rank_particles_min = static_cast<std::int64_t>(least);
       summary_.rank_particles_max = static_cast<std::int64_t>(most);
@@ -354,6 +355,10 @@ class RunLoop {
     write_summary_json(options_.directory / "summary.json", summary_);
     if (options_.progress) std::fputc('\n', stderr);
     print_phase_times(summary_.times, summary_.wall_seconds);
+    if (summary_.ranks > 1)
+      std::fprintf(stderr,
+                   "exchange times on rank 0 [s]: migration %.2f, halo %.2f (both in neighbours), refresh %.2f\n",
+                   summary_.exchange.migration, summary_.exchange.halo, summary_.exchange.refresh);
     if (c_.output.plots) draw_plots(options_.directory);
   }
 

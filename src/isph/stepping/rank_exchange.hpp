@@ -13,6 +13,7 @@
 #include "isph/core/over_ranks.hpp"
 #include "isph/core/vec.hpp"
 #include "isph/model/numerics.hpp"
+#include "isph/output/records.hpp"
 #include "isph/particles/particle_set.hpp"
 #include "isph/pressure/linear_solver.hpp"
 
@@ -47,6 +48,8 @@ class RankExchange : public OverRanks {
   // The pressure solve over every rank's rows: the matrix a rank gives it has the rows of its own particles
   // and their columns in its local numbering (own particles and copies), as PressureSystem assembles them.
   virtual std::unique_ptr<LinearSolver> pressure_solver(const Numerics& numerics) = 0;
+  // What the exchanges cost this rank so far (output/records.hpp).
+  virtual const ExchangeTimes& times() const = 0;
   // The smallest and largest count of own particles over the ranks.
   virtual std::pair<std::size_t, std::size_t> owned_range() const = 0;
 };
