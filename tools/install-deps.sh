@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libtomlplusplus-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libhypre-dev libmuparser-dev
   libtrilinos-zoltan-dev  # partitions of the particles over MPI ranks (src/isph/distribution/, issue 26)
+  openmpi-bin procps  # mpirun/mpiexec for the runs and tests on several ranks; pgrep for one of those tests
   libhdf5-dev zlib1g-dev hdf5-tools  # checkpoints (HDF5, CRC-32); h5dump reads them
   python3-matplotlib python3-numpy
   python3-vtk9  # VTK's own reader opens the snapshots in a test, as ParaView does
