@@ -67,7 +67,6 @@ void MpiExchange<D>::build_halo(ParticleSet<D>& particles, double radius) {
   // meets no row.
   ScopedTimer timer(times_.halo);
   halo_.build(particles, domain_, radius * (1.0 + 1e-9), comm_);
-  halo_built_ = true;
   number_rows(halo_, comm_, rows_);
 }
 

@@ -27,10 +27,9 @@ class MpiExchange final : public RankExchange<D> {
 
   void keep_share(ParticleSet<D>& particles) override;
   void gather_own(ParticleSet<D>& particles, bool regroup) override;
-  void drop_copies(ParticleSet<D>& particles) override {
-    if (halo_built_) halo_.drop(particles);
-    halo_built_ = false;
-  }
+  // The own particles are always the first owned_ (keep_share and gather_own count them; the halo only
+  // appends), so cutting the set there drops the copies, or nothing where there are none.
+  void drop_copies(ParticleSet<D>& particles) override { particles.resize(owned_); }
   void build_halo(ParticleSet<D>& particles, double radius) override;
   std::size_t owned() const override { return owned_; }
   int rank() const override { return rank_; }
@@ -66,7 +65,6 @@ class MpiExchange final : public RankExchange<D> {
   Domain<D> domain_;
   Partitioner<D> partitioner_;
   int partitions_ = 0;
-  bool halo_built_ = false;
   std::size_t owned_ = 0;
   std::vector<int> owner_;
   MigrationBuffers<D> migration_;
