@@ -21,7 +21,9 @@ find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(muparser REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # checkpoints (src/isph/restart/), Debian's serial HDF5
+# Checkpoints (src/isph/restart/): Debian's serial HDF5, named, since hdf5.pc is an alternative that points to
+# the MPI build (libhdf5-openmpi-dev) where both are installed.
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
 find_package(ZLIB REQUIRED)                            # their CRC-32
 
 add_compile_options(-Wall -Wextra -Wpedantic)

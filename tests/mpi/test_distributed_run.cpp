@@ -1,14 +1,17 @@
-// Whole steps of a fluid on the ranks it is started on (CTest: mpiexec -np 2 and -np 3): the same case
-// stepped by this process alone (the one-process Simulation, on every rank) and by all ranks together (one
-// Simulation per rank with its MpiExchange: migration, halo, the pressure rows on every rank). After the
-// steps each particle's position, velocity and pressure, found by id, and the step records must be the
-// one-process run's to the effect of the pressure tolerance; every particle is some rank's, once.
+// Whole steps of a fluid, with or without bodies, on the ranks it is started on (CTest: mpiexec -np 2 and
+// -np 3): the same case stepped by this process alone (the one-process Simulation, on every rank) and by all
+// ranks together (one Simulation per rank with its MpiExchange: migration, halo, the pressure rows on every
+// rank, the bodies' sums over the ranks). After the steps each particle's position, velocity and pressure,
+// found by id, the bodies' states and the step records must be the one-process run's to the effect of the
+// pressure tolerance; every particle is some rank's, once; every rank holds the same body states bit for
+// bit, and each body's particles are spread over more than one rank.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,7 +29,7 @@ using test::rank_of;
 using test::ranks_of;
 
 struct Flow {
-  const char* name;  // cases/verification/<name>.toml
+  const char* name;  // cases/<name>.toml
   std::vector<std::string> overrides;
   int steps;
 };
@@ -36,16 +39,31 @@ Model<D> model_of(const Flow& flow, std::vector<std::string> more = {}) {
   std::vector<std::string> overrides = flow.overrides;
   overrides.push_back("output.checkpoints=false");
   overrides.insert(overrides.end(), more.begin(), more.end());
-  return read_case_file<D>(std::string(ISPH_SOURCE_DIR) + "/cases/verification/" + flow.name + ".toml",
-                           overrides);
+  return read_case_file<D>(std::string(ISPH_SOURCE_DIR) + "/cases/" + flow.name + ".toml", overrides);
 }
 
 // How far one run is from another after the same steps, each particle found by id: the largest distance
 // (in dx), velocity difference (of the reference's largest speed) and pressure difference (of its largest
-// |p|), over the particles `run` steps; and of the last step records, the time and the kinetic energy.
+// |p|), over the particles `run` steps; of the bodies, the distance of their centres (in dx) and the
+// difference of their velocities U + omega x r at the distance r of a particle from the centre (of the
+// reference's largest speed); and of the last step records, the time and the kinetic energy.
 struct Departure {
-  double position = 0.0, velocity = 0.0, pressure = 0.0, time = 0.0, kinetic_energy = 0.0;
+  double position = 0.0, velocity = 0.0, pressure = 0.0, body_position = 0.0, body_velocity = 0.0, time = 0.0,
+         kinetic_energy = 0.0;
 };
+
+// The farthest of body b's particles from its centre, in the reference run.
+template <int D>
+double max_body_radius(const Simulation<D>& reference, std::size_t b) {
+  const RigidBody<D>& body = reference.bodies()[b];
+  double r = 0.0;
+  for (const auto j : body.members)
+    r = std::max(r, norm(reference.model().domain.separation(reference.particles().position[j], body.state.centre)));
+  return r;
+}
+
+inline double norm_of(double omega) { return std::abs(omega); }
+inline double norm_of(Vec3 omega) { return norm(omega); }
 
 template <int D>
 Departure departure(const Simulation<D>& run, const StepRecord<D>& run_record, const Simulation<D>& reference,
@@ -67,6 +85,15 @@ Departure departure(const Simulation<D>& run, const StepRecord<D>& run_record, c
     d.velocity = std::max(d.velocity, norm(mine.velocity[i] - ref.velocity[j]));
     d.pressure = std::max(d.pressure, std::abs(mine.pressure[i] - ref.pressure[j]));
   }
+  for (std::size_t b = 0; b < run.bodies().size(); ++b) {
+    const BodyState<D>& s = run.bodies()[b].state;
+    const BodyState<D>& r = reference.bodies()[b].state;
+    const double reach = max_body_radius(reference, b);
+    d.body_position = std::max(d.body_position, norm(domain.separation(s.centre, r.centre)));
+    d.body_velocity = std::max(d.body_velocity, norm(s.velocity - r.velocity) + reach * norm_of(s.omega - r.omega));
+  }
+  d.body_position /= reference.model().dx();
+  d.body_velocity /= u_max;
   d.position = max_over_ranks(d.position) / reference.model().dx();
   d.velocity = max_over_ranks(d.velocity) / u_max;
   d.pressure = max_over_ranks(d.pressure) / p_max;
@@ -77,8 +104,10 @@ Departure departure(const Simulation<D>& run, const StepRecord<D>& run_record, c
 
 std::string text(const Departure& d) {
   char line[200];
-  std::snprintf(line, sizeof line, "position %.1e dx, velocity %.1e, pressure %.1e, time %.1e, kinetic energy %.1e",
-                d.position, d.velocity, d.pressure, d.time, d.kinetic_energy);
+  std::snprintf(line, sizeof line,
+                "position %.1e dx, velocity %.1e, pressure %.1e, bodies %.1e dx and %.1e, time %.1e, kinetic "
+                "energy %.1e",
+                d.position, d.velocity, d.pressure, d.body_position, d.body_velocity, d.time, d.kinetic_energy);
   return line;
 }
 
@@ -111,6 +140,21 @@ void expect_rank_independent(const Flow& flow) {
   EXPECT_EQ(std::count(held.begin(), held.end(), 1), static_cast<std::ptrdiff_t>(held.size()));
   const auto [least, most] = part.ranks()->owned_range();
   EXPECT_GT(least, 0u);
+  // A body's particles on more than one rank (its sums are then sums over the ranks), and every rank's
+  // body states the same bits as rank 0's.
+  long long spread = 0;
+  for (const auto& body : part.bodies()) {
+    const long long holders = test::sum_over_ranks(body.members.empty() ? 0 : 1);
+    if (rank_of() == 0) std::printf("  body on %lld ranks\n", holders);
+    spread += holders > 1 ? 1 : 0;
+    BodyState<D> lead = body.state;
+    MPI_Bcast(&lead, sizeof lead, MPI_BYTE, 0, MPI_COMM_WORLD);
+    const int differs = std::memcmp(&lead, &body.state, sizeof lead) != 0 ? 1 : 0;
+    EXPECT_EQ(test::sum_over_ranks(differs), 0) << "the ranks' body states differ";
+  }
+  if (!part.bodies().empty()) {
+    EXPECT_GT(spread, 0) << "no body on more than one rank";
+  }
 
   const Departure ranks = departure(part, part_record, one, one_record);
   const Departure tolerance = departure(finer, finer_record, one, one_record);
@@ -122,34 +166,57 @@ void expect_rank_independent(const Flow& flow) {
   EXPECT_LE(ranks.position, bound(1e-5, tolerance.position));
   EXPECT_LE(ranks.velocity, bound(1e-6, tolerance.velocity));
   EXPECT_LE(ranks.pressure, bound(1e-5, tolerance.pressure));
+  EXPECT_LE(ranks.body_position, bound(1e-5, tolerance.body_position));
+  EXPECT_LE(ranks.body_velocity, bound(1e-6, tolerance.body_velocity));
   EXPECT_LE(ranks.time, bound(1e-8, tolerance.time));
   EXPECT_LE(ranks.kinetic_energy, bound(1e-8, tolerance.kinetic_energy));
 }
 
 TEST(DistributedRun, TaylorGreenIn2dPeriodicWithShifting) {
   // Regrouped every 5 steps (migration and reordering), as a run does every reorder_interval steps.
-  expect_rank_independent<2>({"taylor_green", {"numerics.resolution=24", "numerics.reorder_interval=5"}, 20});
+  expect_rank_independent<2>({"verification/taylor_green", {"numerics.resolution=24", "numerics.reorder_interval=5"}, 20});
 }
 
 TEST(DistributedRun, PoiseuilleIn2dBetweenWallsWithTheNestedViscousForm) {
-  expect_rank_independent<2>({"poiseuille", {"numerics.resolution=16", "numerics.viscous_operator=\"nested\""}, 20});
+  expect_rank_independent<2>({"verification/poiseuille", {"numerics.resolution=16", "numerics.viscous_operator=\"nested\""}, 20});
 }
 
 TEST(DistributedRun, CouetteIn3dBetweenMovingWalls) {
-  expect_rank_independent<3>({"couette_3d", {"numerics.resolution=16"}, 10});
+  expect_rank_independent<3>({"verification/couette_3d", {"numerics.resolution=16"}, 10});
 }
 
 TEST(DistributedRun, BeltramiIn3dTriplyPeriodic) {
-  expect_rank_independent<3>({"beltrami", {"numerics.resolution=12", "numerics.reorder_interval=3"}, 10});
+  expect_rank_independent<3>({"verification/beltrami", {"numerics.resolution=12", "numerics.reorder_interval=3"}, 10});
 }
 
-TEST(DistributedRun, BodiesAreRefusedWithTheReason) {
-  const Model<2> model = model_of<2>({"jeffery", {}, 0});
+// The paper's disk (C100: M = 100, WHM, the nested viscous form), in a box of 4 x 6 and 2.2 across so that
+// the parts of 2 and 3 ranks (cut along y near 3, or near 2 and 4) cut through it as it settles from rest.
+TEST(DistributedRun, SettlingDiskIn2dAcrossTheParts) {
+  expect_rank_independent<2>({"paper/C100",
+                              {"numerics.resolution=8", "numerics.ppe_ranks=1", "numerics.reorder_interval=5",
+                               "domain.width=4", "domain.height=6", "bodies.0.diameter=2.2",
+                               "bodies.0.center=[2.0, 3.2]"},
+                              30});
+}
+
+// Two spheres side by side, 0.44 apart (1.8 dx, in the spring-dashpot contact's range), one across the
+// cut of 2 ranks (y near 2.5), the other across a cut of 3 (near 3.3): contact and the bodies' sums over the
+// ranks.
+TEST(DistributedRun, TwoSpheresIn3dInContactRange) {
+  expect_rank_independent<3>({"examples/two_spheres_drafting",
+                              {"numerics.resolution=4", "numerics.reorder_interval=5", "domain.width=3.5",
+                               "domain.height=5", "domain.depth=3", "bodies.0.center=[1.0, 2.5, 1.5]",
+                               "bodies.1.center=[2.2, 3.3, 1.5]"},
+                              10});
+}
+
+TEST(DistributedRun, TheImplicitViscousStepIsRefusedWithTheReason) {
+  const Model<2> model = model_of<2>({"verification/jeffery", {}, 0});
   try {
     Simulation<2> part(model, std::make_unique<MpiExchange<2>>(MPI_COMM_WORLD, model.domain));
-    ADD_FAILURE() << "a case with bodies ran on several ranks";
+    ADD_FAILURE() << "the implicit viscous step ran on several ranks";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("[[bodies]]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("numerics.viscous_step"), std::string::npos) << e.what();
   }
 }
 

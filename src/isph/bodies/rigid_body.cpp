@@ -10,28 +10,35 @@ double weight_of(const ParticleSet<D>& p, std::int32_t j, RigidWeights weights) 
 }  // namespace
 
 template <int D>
-RigidMotion<D> reduce_to_rigid(const RigidBody<D>& body, const ParticleSet<D>& particles,
-                               const std::vector<Vec<D>>& u, RigidWeights weights, const Domain<D>& domain) {
-  double total = 0.0;
-  Vec<D> momentum;
+MomentumSums<D> momentum_sums(const RigidBody<D>& body, const ParticleSet<D>& particles,
+                              const std::vector<Vec<D>>& u, RigidWeights weights) {
+  MomentumSums<D> sums;
   for (const auto j : body.members) {
     const double w = weight_of(particles, j, weights);
-    total += w;
-    momentum += w * u[j];
+    sums.weight += w;
+    sums.momentum += w * u[j];
   }
-  RigidMotion<D> m;
-  if (total <= 0.0) return m;
-  m.U = (1.0 / total) * momentum;  // Eq. (9)
-  Spin<D> spin{};
-  Inertia<D> inertia{};
+  return sums;
+}
+
+template <int D>
+SpinSums<D> spin_sums(const RigidBody<D>& body, const ParticleSet<D>& particles, const std::vector<Vec<D>>& u,
+                      Vec<D> U, RigidWeights weights, const Domain<D>& domain) {
+  SpinSums<D> sums;
   for (const auto j : body.members) {
     const double w = weight_of(particles, j, weights);
     const Vec<D> s = domain.separation(particles.position[j], body.state.centre);
-    spin += w * moment(s, u[j] - m.U);
-    inertia += w * inertia_at(s);
+    sums.angular_momentum += w * moment(s, u[j] - U);
+    sums.inertia += w * inertia_at(s);
   }
-  m.omega = spin_of(inertia, spin);  // Eq. (10)
-  return m;
+  return sums;
+}
+
+template <int D>
+RigidMotion<D> reduce_to_rigid(const RigidBody<D>& body, const ParticleSet<D>& particles,
+                               const std::vector<Vec<D>>& u, RigidWeights weights, const Domain<D>& domain) {
+  const MomentumSums<D> m = momentum_sums(body, particles, u, weights);
+  return rigid_motion(m, spin_sums(body, particles, u, mean_velocity(m), weights, domain));
 }
 
 template <int D>
@@ -74,15 +81,19 @@ void collect_members(const ParticleSet<D>& particles, std::vector<RigidBody<D>>&
     if (particles.is_solid(i)) bodies[particles.phase[i]].members.push_back(static_cast<std::int32_t>(i));
 }
 
-#define ISPH_RIGID_BODY(D)                                                                                     \
+#define ISPH_RIGID_BODY(D)                                                                                        \
+  template MomentumSums<D> momentum_sums(const RigidBody<D>&, const ParticleSet<D>&, const std::vector<Vec<D>>&,  \
+                                         RigidWeights);                                                           \
+  template SpinSums<D> spin_sums(const RigidBody<D>&, const ParticleSet<D>&, const std::vector<Vec<D>>&, Vec<D>,  \
+                                 RigidWeights, const Domain<D>&);                                                 \
   template RigidMotion<D> reduce_to_rigid(const RigidBody<D>&, const ParticleSet<D>&, const std::vector<Vec<D>>&, \
-                                          RigidWeights, const Domain<D>&);                                     \
-  template void assign_rigid(const RigidBody<D>&, const ParticleSet<D>&, RigidMotion<D>, std::vector<Vec<D>>&, \
-                             const Domain<D>&);                                                                \
-  template RigidMotion<D> project_rigid(const RigidBody<D>&, const ParticleSet<D>&, std::vector<Vec<D>>&,      \
-                                        RigidWeights, const Domain<D>&);                                       \
-  template void place_rigidly(const RigidBody<D>&, ParticleSet<D>&, const Domain<D>&);                         \
-  template void set_reference_shape(RigidBody<D>&, ParticleSet<D>&, Vec<D>, const Domain<D>&, Orientation<D>); \
+                                          RigidWeights, const Domain<D>&);                                        \
+  template void assign_rigid(const RigidBody<D>&, const ParticleSet<D>&, RigidMotion<D>, std::vector<Vec<D>>&,    \
+                             const Domain<D>&);                                                                   \
+  template RigidMotion<D> project_rigid(const RigidBody<D>&, const ParticleSet<D>&, std::vector<Vec<D>>&,         \
+                                        RigidWeights, const Domain<D>&);                                          \
+  template void place_rigidly(const RigidBody<D>&, ParticleSet<D>&, const Domain<D>&);                            \
+  template void set_reference_shape(RigidBody<D>&, ParticleSet<D>&, Vec<D>, const Domain<D>&, Orientation<D>);    \
   template void collect_members(const ParticleSet<D>&, std::vector<RigidBody<D>>&);
 ISPH_RIGID_BODY(2)
 ISPH_RIGID_BODY(3)

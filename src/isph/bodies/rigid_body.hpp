@@ -24,7 +24,38 @@ struct RigidBody {
 // (3D), s = r_j - r_c, taken across a periodic side where the body straddles it (the minimum image).
 template <int D>
 RigidMotion<D> reduce_to_rigid(const RigidBody<D>& body, const ParticleSet<D>& particles,
-                               const std::vector<Vec<D>>& u, RigidWeights weights, const Domain<D>& domain = {});
+                               const std::vector<Vec<D>>& u, RigidWeights weights,
+                               const Domain<D>& domain = {});
+
+// The sums of that reduction, in its two stages, over the body's particles that a process holds: a
+// distributed run adds them over the ranks before it takes U, then omega (stepping/body_system.hpp).
+template <int D>
+struct MomentumSums {  // Eq. (9): sum w and sum w u
+  double weight = 0.0;
+  Vec<D> momentum;
+};
+template <int D>
+struct SpinSums {  // Eq. (10): L = sum w s x (u - U) and I = sum w I(s)
+  Spin<D> angular_momentum{};
+  Inertia<D> inertia{};
+};
+template <int D>
+MomentumSums<D> momentum_sums(const RigidBody<D>& body, const ParticleSet<D>& particles,
+                              const std::vector<Vec<D>>& u, RigidWeights weights);
+// Eq. (9): U = sum w u / sum w; none where no particle weighs.
+template <int D>
+Vec<D> mean_velocity(const MomentumSums<D>& m) {
+  return m.weight <= 0.0 ? Vec<D>{} : (1.0 / m.weight) * m.momentum;
+}
+template <int D>
+SpinSums<D> spin_sums(const RigidBody<D>& body, const ParticleSet<D>& particles, const std::vector<Vec<D>>& u,
+                      Vec<D> U, RigidWeights weights, const Domain<D>& domain = {});
+// Eq. (9)-(10) from the whole body's sums.
+template <int D>
+RigidMotion<D> rigid_motion(const MomentumSums<D>& m, const SpinSums<D>& s) {
+  if (m.weight <= 0.0) return {};
+  return {mean_velocity(m), spin_of(s.inertia, s.angular_momentum)};
+}
 
 // Eq. (11): the velocities of the body's particles become u_j = U + omega x s_j.
 template <int D>

@@ -93,6 +93,19 @@ std::pair<std::size_t, std::size_t> MpiExchange<D>::owned_range() const {
   return {static_cast<std::size_t>(least), static_cast<std::size_t>(most)};
 }
 
+template <int D>
+void MpiExchange<D>::sum_in_rank_order(std::span<double> values) const {
+  const auto n = values.size();
+  gathered_.resize(n * static_cast<std::size_t>(ranks_));
+  MPI_Allgather(values.data(), static_cast<int>(n), MPI_DOUBLE, gathered_.data(), static_cast<int>(n),
+                MPI_DOUBLE, comm_);
+  for (std::size_t k = 0; k < n; ++k) {
+    double sum = gathered_[k];
+    for (std::size_t r = 1; r < static_cast<std::size_t>(ranks_); ++r) sum += gathered_[r * n + k];
+    values[k] = sum;
+  }
+}
+
 template class MpiExchange<2>;
 template class MpiExchange<3>;
 

@@ -45,6 +45,7 @@ class MpiExchange final : public RankExchange<D> {
   double sum(double local) const override { return reduce(local, MPI_SUM); }
   double max(double local) const override { return reduce(local, MPI_MAX); }
   double min(double local) const override { return reduce(local, MPI_MIN); }
+  void sum_in_rank_order(std::span<double> values) const override;
 
   // How many times the particles were partitioned anew (the first included).
   int partitions() const { return partitions_; }
@@ -71,6 +72,7 @@ class MpiExchange final : public RankExchange<D> {
   Halo<D> halo_;
   GlobalRows rows_;
   ExchangeTimes times_;
+  mutable std::vector<double> gathered_;  // sum_in_rank_order's: every rank's values, rank after rank
 };
 
 }  // namespace isph

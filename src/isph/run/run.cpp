@@ -127,7 +127,9 @@ class RunLoop {
     summary_.case_name = c_.name;
     summary_.particles = static_cast<std::int64_t>(
         sum_over_ranks(sim_->ranks(), static_cast<double>(sim_->particles().size())));
-    for (const auto& b : sim_->bodies()) summary_.solid_particles += static_cast<std::int64_t>(b.members.size());
+    double solid = 0.0;  // a body's members on a rank are the particles it owns
+    for (const auto& b : sim_->bodies()) solid += static_cast<double>(b.members.size());
+    summary_.solid_particles = static_cast<std::int64_t>(sum_over_ranks(sim_->ranks(), solid));
     summary_.resolution = c_.numerics.resolution;
     summary_.reynolds = c_.fluid.reynolds;
     summary_.physical = c_.physical;
@@ -138,13 +140,14 @@ class RunLoop {
     if (lead_)
       history_.emplace(options_.directory / "history.csv", c_.bodies.size(),
                        static_cast<std::size_t>(c_.output.history_bodies), at(progress_.history_bytes));
-    if (!c_.bodies.empty()) bodies_csv_.emplace(options_.directory / "bodies.csv", at(progress_.bodies_bytes));
+    if (lead_ && !c_.bodies.empty())
+      bodies_csv_.emplace(options_.directory / "bodies.csv", at(progress_.bodies_bytes));
     if (c_.output.snapshot_interval > 0.0 || c_.output.crossing_height) {
       if (const RankExchange<D>* ranks = sim_->ranks())
         snapshots_.emplace(options_.directory, ranks->rank(), ranks->ranks());
       else
         snapshots_.emplace(options_.directory);
-      if (!c_.bodies.empty()) {
+      if (lead_ && !c_.bodies.empty()) {  // the outlines follow the bodies' states, which every rank holds
         figures_.emplace(*sim_);
         figure_series_.emplace(options_.directory);
       }
@@ -338,7 +341,8 @@ class RunLoop {
     summary_.bodies = body_means_->summary();
     summary_.means_from = body_means_->window_start();
     for (std::size_t b = 0; b < summary_.bodies.size(); ++b) {
-      summary_.bodies[b].body_force = sim_->body_force_load(b).force;
+      if (together || !sim_->ranks())  // over the ranks, a sum that all must take
+        summary_.bodies[b].body_force = sim_->body_force_load(b).force;
       summary_.bodies[b].diameter = shape_of(c_.bodies[b], b).equivalent_diameter();
     }
     summary_.times = progress_.times + sim_->times();

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <array>
+
 #include "isph/core/errors.hpp"
 #include "isph/core/parallel.hpp"
 
@@ -63,17 +65,28 @@ void BodySystem<D>::start_step(const State<D>& state) {
   for (std::size_t b = 0; b < state.bodies.size(); ++b) before_[b] = state.bodies[b].state;
 }
 
+// Eq. (9)-(11): the free bodies' sums in two stages (U, then omega about it), each over the ranks.
 template <int D>
 void BodySystem<D>::project(State<D>& state, std::vector<Vec<D>>& u, bool keep_state, double t) {
-  for_each_body(state.bodies.size(), [&](std::size_t b) {
+  const std::size_t n = state.bodies.size();
+  const auto weights = model_.numerics.rigid_weights;
+  auto free = [&](std::size_t b) { return !model_.bodies[b].held(); };
+  momentum_.assign(n, {});
+  spin_.assign(n, {});
+  for_each_body(n, [&](std::size_t b) {
+    if (free(b)) momentum_[b] = momentum_sums(state.bodies[b], state.particles, u, weights);
+  });
+  sum_in_rank_order(ranks_, momentum_);
+  for_each_body(n, [&](std::size_t b) {
+    if (free(b))
+      spin_[b] =
+          spin_sums(state.bodies[b], state.particles, u, mean_velocity(momentum_[b]), weights, model_.domain);
+  });
+  sum_in_rank_order(ranks_, spin_);
+  for_each_body(n, [&](std::size_t b) {
     auto& body = state.bodies[b];
-    RigidMotion<D> m;
-    if (model_.bodies[b].held()) {
-      m = held_[b].at(t);
-      assign_rigid(body, state.particles, m, u, model_.domain);
-    } else {
-      m = project_rigid(body, state.particles, u, model_.numerics.rigid_weights, model_.domain);
-    }
+    const RigidMotion<D> m = free(b) ? rigid_motion(momentum_[b], spin_[b]) : held_[b].at(t);
+    assign_rigid(body, state.particles, m, u, model_.domain);
     motions_[b] = m;
     if (keep_state) {
       body.state.velocity = m.U;
@@ -99,9 +112,12 @@ void BodySystem<D>::hold_rows(const State<D>& state, double t, std::vector<Vec<D
 template <int D>
 void BodySystem<D>::add_pressure_loads(const State<D>& state, const std::vector<Vec<D>>& u,
                                        const std::vector<Vec<D>>& u_star, double dt) {
-  for_each_body(state.bodies.size(), [&](std::size_t b) {
-    loads_[b] = loads_[b] + momentum_rate(state.bodies[b], state.particles, u, u_star, dt, model_.domain);
-  });
+  gather_loads(
+      state.bodies.size(),
+      [&](std::size_t b) {
+        return momentum_rate(state.bodies[b], state.particles, u, u_star, dt, model_.domain);
+      },
+      true);
 }
 
 template <int D>
@@ -130,8 +146,11 @@ void BodySystem<D>::move(State<D>& state, double dt) {
 
 template <int D>
 FluidLoad<D> BodySystem<D>::body_force_load(const State<D>& state, std::size_t b) const {
-  return load_of(state.bodies[b], state.particles, model_.domain,
-                 [&](std::int32_t j) { return model_.forcing.acceleration(state.particles.density[j]); });
+  std::vector<FluidLoad<D>> load{
+      load_of(state.bodies[b], state.particles, model_.domain,
+              [&](std::int32_t j) { return model_.forcing.acceleration(state.particles.density[j]); })};
+  sum_in_rank_order(ranks_, load);
+  return load[0];
 }
 
 template <int D>
@@ -139,12 +158,13 @@ double BodySystem<D>::driving_force(const State<D>& state, std::size_t b) const 
   const auto& members = state.bodies[b].members;
   const Vec<D> g = model_.forcing.gravity;
   const double g_norm = norm(g);
-  double sum = 0.0;
+  std::vector<std::array<double, 2>> sums{{0.0, static_cast<double>(members.size())}};  // sum, count
   for (auto j : members) {
     const Vec<D> f = model_.forcing.acceleration(state.particles.density[j]);
-    sum += g_norm > 0.0 ? dot(f, g) / g_norm : norm(f);
+    sums[0][0] += g_norm > 0.0 ? dot(f, g) / g_norm : norm(f);
   }
-  return members.empty() ? 0.0 : sum / static_cast<double>(members.size());
+  sum_in_rank_order(ranks_, sums);
+  return sums[0][1] > 0.0 ? sums[0][0] / sums[0][1] : 0.0;
 }
 
 template class BodySystem<2>;

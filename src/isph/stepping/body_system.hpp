@@ -9,6 +9,7 @@
 
 #include "isph/bodies/body_motion.hpp"
 #include "isph/bodies/rigid_body.hpp"
+#include "isph/core/over_ranks.hpp"
 #include "isph/model/model.hpp"
 #include "isph/output/records.hpp"
 #include "isph/stepping/body_contact.hpp"
@@ -25,6 +26,14 @@ class BodySystem {
   // Takes the bodies of `state` onto its particles: members, the reference shape (a new run: not `resumed`),
   // held motions, shapes and contact partners. InputError where a body holds no particle.
   void set_up(State<D>& state, bool resumed);
+  // A distributed run's rank, once it keeps its share of the particles (set up on the whole layout, which
+  // every rank made alike): from then on a body's members are its particles this rank owns, and every sum
+  // over them is taken over the ranks, in rank order, so that each rank holds the same body states bit for
+  // bit (docs/decisions.md, "Particles over MPI ranks").
+  void share(State<D>& state, const OverRanks* ranks) {
+    ranks_ = ranks;
+    collect_members(state);
+  }
   // Held bodies start with their motion at t = 0, free ones with their initial velocities where given.
   void set_initial_motion(State<D>& state);
   // After the particles were reordered.
@@ -69,24 +78,41 @@ class BodySystem {
  private:
   template <class Acceleration>
   void viscous_loads(const State<D>& state, Acceleration&& a, bool add);
+  // Each body's load `of(b)` over its particles here, summed over the ranks; `add` to loads_, or set.
+  template <class Load>
+  void gather_loads(std::size_t bodies, Load&& of, bool add);
 
   const Model<D>& model_;
-  std::vector<HeldMotion<D>> held_;  // one per body; used by fixed and prescribed ones
-  bool any_held_ = false;            // a fixed or prescribed body: a Dirichlet row of the implicit solve
+  const OverRanks* ranks_ = nullptr;  // the other ranks of a distributed run, or none
+  std::vector<HeldMotion<D>> held_;   // one per body; used by fixed and prescribed ones
+  bool any_held_ = false;             // a fixed or prescribed body: a Dirichlet row of the implicit solve
   std::vector<BodyShape<D>> shapes_;  // one per body, in its own frame
   BodyContact<D> contact_;
   std::vector<FluidLoad<D>> loads_;
   std::vector<BodyState<D>> before_;
   std::vector<RigidMotion<D>> motions_;
+  // The sums of the step's stages, one per body (the whole body's once taken over the ranks).
+  std::vector<MomentumSums<D>> momentum_;
+  std::vector<SpinSums<D>> spin_;
+  std::vector<FluidLoad<D>> partial_loads_;
 };
+
+template <int D>
+template <class Load>
+void BodySystem<D>::gather_loads(std::size_t bodies, Load&& of, bool add) {
+  partial_loads_.resize(bodies);
+  for_each_body(bodies, [&](std::size_t b) { partial_loads_[b] = of(b); });
+  sum_in_rank_order(ranks_, partial_loads_);
+  for (std::size_t b = 0; b < bodies; ++b)
+    loads_[b] = add ? loads_[b] + partial_loads_[b] : partial_loads_[b];
+}
 
 template <int D>
 template <class Acceleration>
 void BodySystem<D>::viscous_loads(const State<D>& state, Acceleration&& a, bool add) {
-  for_each_body(state.bodies.size(), [&](std::size_t b) {
-    const FluidLoad<D> load = load_of(state.bodies[b], state.particles, model_.domain, a);
-    loads_[b] = add ? loads_[b] + load : load;
-  });
+  gather_loads(
+      state.bodies.size(),
+      [&](std::size_t b) { return load_of(state.bodies[b], state.particles, model_.domain, a); }, add);
 }
 
 }  // namespace isph

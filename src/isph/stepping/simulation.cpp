@@ -107,7 +107,10 @@ Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed, std::
   // The bodies' state at the start of the step: advance() sets it every step; a phase called on its own (a
   // benchmark's) reads it as the state the simulation starts from, its initial motion included.
   bodies_.start_step(state_);
-  if (ranks_) ranks_->keep_share(particles);
+  if (ranks_) {
+    ranks_->keep_share(particles);
+    bodies_.share(state_, ranks_.get());
+  }
   const auto pinned = std::find(particles.id.begin(), particles.id.end(), state_.pinned_id);
   if (pinned == particles.id.end() && !ranks_)
     throw InputError(fmt::format("the state has no particle {} (the pressure reference)", state_.pinned_id));
@@ -146,7 +149,6 @@ void Simulation<D>::refuse_what_is_not_distributed() const {
   auto refuse = [](std::string_view what) {
     throw InputError(fmt::format("{}: not yet on several MPI ranks; run this case without mpirun", what));
   };
-  if (!model_.bodies.empty()) refuse("[[bodies]] (the bodies' sums over the ranks are not built)");
   if (num.viscous_step == ViscousStep::backward_euler) refuse("numerics.viscous_step = \"implicit\"");
   if (num.projection == Projection::incremental) refuse("numerics.projection = \"incremental\"");
   if (num.ppe_ranks > 1)
@@ -476,6 +478,7 @@ StepRecord<D> Simulation<D>::advance() {
                        : fmt::format("body {} and the {} wall", closest.a, side_names[-1 - closest.b]);
     state_.time += dt.dt;
     ++state_.step;
+    if (ranks_) ranks_->drop_copies(state_.particles);  // every rank meets it: the bodies' states are alike
     throw NumericalFailure(fmt::format(
         "step {} at t = {:.6g}: {} overlap: their outlines interpenetrate by {:.3g} dx, deeper than "
         "contact.max_overlap = {} dx (contact.model = {})",

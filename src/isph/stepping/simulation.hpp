@@ -37,9 +37,10 @@ class Simulation {
   // state does not fit the case (the number of bodies, a body without particles, no pressure reference).
   Simulation(Model<D> model, State<D> state);
   // One rank of a distributed run (stepping/rank_exchange.hpp): every rank lays out the case alike and keeps
-  // its share; the step then runs over this rank's own particles. InputError for what is not distributed
-  // yet (bodies, the implicit viscous step, the incremental projection, numerics.ppe_ranks). Between steps
-  // particles() holds the rank's own particles alone.
+  // its share; the step then runs over this rank's own particles, the bodies' sums over the ranks. InputError
+  // for what is not distributed yet (the implicit viscous step, the incremental projection,
+  // numerics.ppe_ranks). Between steps particles() holds the rank's own particles alone, and a body's
+  // members() are its particles among them.
   Simulation(Model<D> model, std::unique_ptr<RankExchange<D>> ranks);
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
@@ -63,6 +64,7 @@ class Simulation {
   // The force and torque the fluid exerted on each body over the last step (FluidLoad<D>).
   const std::vector<FluidLoad<D>>& loads() const { return bodies_.loads(); }
   // The body force on body b's particles, sum m_j f_j (Eq. 4): what the fluid carries at terminal velocity.
+  // In a distributed run this and driving_force are sums over the ranks, which every rank must call alike.
   FluidLoad<D> body_force_load(std::size_t b) const { return bodies_.body_force_load(state_, b); }
   // Mean over the solid particles of body b of the body force along gravity, (1 - 1/rho) |g|: the effective
   // driving force (notes §6).
