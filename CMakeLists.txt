@@ -21,9 +21,6 @@ find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(muparser REQUIRED)
 find_package(PkgConfig REQUIRED)
-# Checkpoints (src/isph/restart/): Debian's serial HDF5, named, since hdf5.pc is an alternative that points to
-# the MPI build (libhdf5-openmpi-dev) where both are installed.
-pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
 find_package(ZLIB REQUIRED)                            # their CRC-32
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -46,7 +43,7 @@ list(FILTER ISPH_SOURCES EXCLUDE REGEX "/src/isph/distribution/")
 add_library(isph_core STATIC ${ISPH_SOURCES})
 target_include_directories(isph_core PUBLIC src)
 target_link_libraries(isph_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus fmt::fmt OpenMP::OpenMP_CXX
-                                        PRIVATE muparser::muparser PkgConfig::HDF5 ZLIB::ZLIB)
+                                        PRIVATE muparser::muparser ZLIB::ZLIB)
 target_compile_definitions(isph_core PUBLIC ISPH_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/tools/plot_run.py"
                                              ISPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
@@ -87,6 +84,18 @@ if(MPI_CXX_FOUND AND ZOLTAN_INCLUDE_DIR AND ZOLTAN_LIBRARY AND HYPRE_LIBRARY AND
   target_compile_definitions(isph_core PUBLIC ISPH_HAVE_DISTRIBUTION)
 else()
   message(STATUS "isph: MPI, hypre or Zoltan not found; isph runs on one process only")
+endif()
+
+# Checkpoints (src/isph/restart/) in HDF5: with the distribution Debian's MPI build (libhdf5-openmpi-dev), by
+# which all ranks write one file (HDF5's MPI-IO driver); without it the serial build. Each is named: hdf5.pc
+# is an alternative that points to the MPI build where both are installed.
+# (Their prefixes differ, so that a build folder that changes from one to the other finds the other's library.)
+if(ISPH_DISTRIBUTION)
+  pkg_check_modules(HDF5_MPI REQUIRED IMPORTED_TARGET hdf5-openmpi)
+  target_link_libraries(isph_core PRIVATE PkgConfig::HDF5_MPI)
+else()
+  pkg_check_modules(HDF5_SERIAL REQUIRED IMPORTED_TARGET hdf5-serial)
+  target_link_libraries(isph_core PRIVATE PkgConfig::HDF5_SERIAL)
 endif()
 
 add_executable(isph src/app/main.cpp)

@@ -9,6 +9,7 @@ packages=(
   libtrilinos-zoltan-dev  # partitions of the particles over MPI ranks (src/isph/distribution/, issue 26)
   openmpi-bin procps  # mpirun/mpiexec for the runs and tests on several ranks; pgrep for one of those tests
   libhdf5-dev zlib1g-dev hdf5-tools  # checkpoints (HDF5, CRC-32); h5dump reads them
+  libhdf5-openmpi-dev  # the checkpoint of a run on several MPI ranks, one file written by all (MPI-IO)
   python3-matplotlib python3-numpy
   python3-vtk9  # VTK's own reader opens the snapshots in a test, as ParaView does
   ffmpeg  # tools/animate.py writes MP4 through it (GIF through python3-pil, which python3-matplotlib needs)

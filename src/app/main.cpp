@@ -137,9 +137,7 @@ void print_summary(const isph::RunSummary<D>& s, const isph::Model<D>& c, const 
   fmt::print("  wall time {:.1f} s, {:.3g} particle-steps/s, {:.1f} PPE iterations per step\n",
              s.wall_seconds, s.particle_steps_per_second, s.ppe_iterations_mean);
   fmt::print("  output in {}\n", dir.string());
-  if (s.status == "interrupted" && s.ranks > 1)
-    fmt::print("  stopped by signal {} (on {} ranks no checkpoint is written yet)\n", s.signal, s.ranks);
-  else if (s.status == "interrupted")
+  if (s.status == "interrupted")  // on any number of ranks (docs/decisions.md, "Checkpoints over ranks")
     fmt::print("  stopped by signal {} after a checkpoint; continue with: isph resume {}\n", s.signal, dir.string());
 }
 
@@ -148,6 +146,19 @@ bool first_rank() {
   for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK", "SLURM_PROCID"})
     if (const char* rank = std::getenv(name)) return std::atoi(rank) == 0;
   return true;
+}
+
+// This process's share of a checkpoint it resumes from: the whole, or its rank's where mpirun started several.
+isph::CheckpointShare checkpoint_share() {
+#ifdef ISPH_HAVE_DISTRIBUTION
+  if (isph::started_on_several_ranks()) {
+    isph::CheckpointShare share;
+    MPI_Comm_rank(MPI_COMM_WORLD, &share.part);
+    MPI_Comm_size(MPI_COMM_WORLD, &share.parts);
+    return share;
+  }
+#endif
+  return {};
 }
 
 // A rank's own error (not the numerical failure or the bad input that every rank meets alike) leaves the
@@ -228,16 +239,19 @@ int main(int argc, char** argv) {
     if (resume->parsed()) {
       const std::optional<std::filesystem::path> chosen =
           checkpoint.empty() ? std::nullopt : std::optional<std::filesystem::path>(checkpoint);
-      isph::AnyResumePoint any = isph::find_resume_point(run_dir, overrides, chosen);
+      isph::AnyResumePoint any = isph::find_resume_point(run_dir, overrides, chosen, checkpoint_share());
       return std::visit(
           [&](auto& point) {
-            for (const auto& r : point.refused) std::fprintf(stderr, "isph: %s; taking an earlier one\n", r.c_str());
-            std::fprintf(stderr, "isph: resuming from %s (step %lld, t = %.6g)\n", point.file.c_str(),
-                         static_cast<long long>(point.checkpoint.state.step), point.checkpoint.state.time);
+            if (first_rank()) {
+              for (const auto& r : point.refused)
+                std::fprintf(stderr, "isph: %s; taking an earlier one\n", r.c_str());
+              std::fprintf(stderr, "isph: resuming from %s (step %lld, t = %.6g)\n", point.file.c_str(),
+                           static_cast<long long>(point.checkpoint.state.step), point.checkpoint.state.time);
+            }
             options.directory = run_dir;
             isph::prepare_output_directory(options.directory);
             const auto s = isph::resume_case(point.model, options, std::move(point.checkpoint));
-            print_summary(s, point.model, options.directory);
+            if (first_rank()) print_summary(s, point.model, options.directory);
             return s.signal ? 128 + s.signal : 0;
           },
           any);

@@ -1,11 +1,14 @@
 #!/usr/bin/python3
 """isph run under mpiexec, as a user starts it (CTest label mpi): the Taylor-Green vortex (2D periodic) at
-L/dx = 24 to t = 0.3 on 2 ranks against the same run on one process; a numerical failure on the ranks; and a
-rank killed in the middle of a run.
+L/dx = 24 to t = 0.3 on 2 ranks against the same run on one process; the same run stopped and resumed on
+other numbers of ranks; a numerical failure on the ranks; and a rank killed in the middle of a run.
 
 Checks: the distributed run exits 0, its summary.json says 2 ranks holding every particle, its history's last
 row is the one-process run's to the effect of the pressure tolerance (u_max and the kinetic energy within
-1e-6), and its last snapshot's parts, read with VTK's reader, hold every particle once; a runaway velocity
+1e-6), and its last snapshot's parts, read with VTK's reader, hold every particle once; the run stopped at
+step 8 on 2 ranks, resumed from its checkpoint on 3 ranks to step 16 and then on one process to the end, has
+every step once in its history, a last row within 1e-6 of the one-process run's and snapshots listed in the
+parts they were written in (2, then 3, then 1), the last holding every particle once; a runaway velocity
 stops every rank with status 3 and the same message, the history written so far intact; a rank killed with
 SIGKILL ends the whole run within 60 s with a non-zero status, the history written so far intact.
 """
@@ -89,6 +92,34 @@ def main():
         parts, ids = snapshot_ids(ranks)
         check(parts == 2 and sorted(ids) == list(range(reference["particles"])),
               f"last snapshot: {parts} parts holding {len(ids)} particles, every id once")
+
+        # Stopped and resumed on other numbers of ranks: 2, then 3, then one process.
+        legs = os.path.join(tmp, "legs")
+        subprocess.run(mpiexec + [args.isph, "run", case, "--out", legs] + short + ["--set", "numerics.max_steps=8"],
+                       env=env, check=True, capture_output=True, timeout=120)
+        three = [args.mpiexec, "--oversubscribe", "-np", "3"]
+        subprocess.run(three + [args.isph, "resume", legs, "--set", "numerics.max_steps=16", "--threads", "1"],
+                       env=env, check=True, capture_output=True, timeout=120)
+        resumed = subprocess.run([args.isph, "resume", legs, "--set", "numerics.max_steps=0", "--threads", "1"],
+                                 env=env, capture_output=True, text=True, timeout=120)
+        check(resumed.returncode == 0, f"resumed on 3 ranks, then on one process: exit status {resumed.returncode}")
+        with open(os.path.join(legs, "history.csv"), newline="") as f:
+            steps = [int(row["step"]) for row in csv.DictReader(f)]
+        check(steps == list(range(1, len(steps) + 1)), f"resumed: every step once in the history ({len(steps)})")
+        c = last_row(os.path.join(legs, "history.csv"))
+        for key in ("t", "u_max", "kinetic_energy"):
+            departure = abs(float(c[key]) / float(a[key]) - 1)
+            check(departure < 1e-6, f"resumed: {key} {c[key]} against one process's {a[key]}: {departure:.1e}")
+        datasets = list(ElementTree.parse(os.path.join(legs, "particles.pvd")).getroot().iter("DataSet"))
+        parts_by_time = {}
+        for d in datasets:
+            parts_by_time[float(d.get("timestep"))] = parts_by_time.get(float(d.get("timestep")), 0) + 1
+        counts = [parts_by_time[t] for t in sorted(parts_by_time)]
+        check(counts[0] == 2 and 3 in counts and counts[-1] == 1 and
+              all(os.path.exists(os.path.join(legs, d.get("file"))) for d in datasets),
+              f"resumed: the snapshots' parts by time {counts}, every file listed there")
+        parts, ids = snapshot_ids(legs)
+        check(sorted(ids) == list(range(reference["particles"])), "resumed: the last snapshot holds every id once")
 
         # A runaway velocity: every rank stops with the same message and status 3.
         failing = os.path.join(tmp, "failing")

@@ -39,6 +39,7 @@ void MpiExchange<D>::keep_share(ParticleSet<D>& particles) {
     for (std::size_t k = 0; k < kept.size(); ++k) field[k] = field[kept[k]];
   });
   particles.resize(kept.size());
+  particles.shrink_to_fit();  // the whole layout's memory given back: a rank holds its share
   owned_ = kept.size();
 }
 
@@ -67,6 +68,8 @@ void MpiExchange<D>::build_halo(ParticleSet<D>& particles, double radius) {
   // meets no row.
   ScopedTimer timer(times_.halo);
   halo_.build(particles, domain_, radius * (1.0 + 1e-9), comm_);
+  copies_ += static_cast<double>(particles.size() - owned_);
+  ++builds_;
   number_rows(halo_, comm_, rows_);
 }
 
@@ -91,6 +94,12 @@ std::pair<std::size_t, std::size_t> MpiExchange<D>::owned_range() const {
   MPI_Allreduce(&mine, &least, 1, MPI_UNSIGNED_LONG_LONG, MPI_MIN, comm_);
   MPI_Allreduce(&mine, &most, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, comm_);
   return {static_cast<std::size_t>(least), static_cast<std::size_t>(most)};
+}
+
+template <int D>
+std::pair<double, double> MpiExchange<D>::halo_copies_range() const {
+  const double mean = builds_ > 0 ? copies_ / builds_ : 0.0;
+  return {this->min(mean), this->max(mean)};
 }
 
 template <int D>

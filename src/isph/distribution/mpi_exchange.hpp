@@ -26,6 +26,7 @@ class MpiExchange final : public RankExchange<D> {
   MpiExchange(MPI_Comm comm, const Domain<D>& domain, PartitionMethod method = PartitionMethod::rcb);
 
   void keep_share(ParticleSet<D>& particles) override;
+  void keep_read_share(const ParticleSet<D>& particles) override { owned_ = particles.size(); }
   void gather_own(ParticleSet<D>& particles, bool regroup) override;
   // The own particles are always the first owned_ (keep_share and gather_own count them; the halo only
   // appends), so cutting the set there drops the copies, or nothing where there are none.
@@ -41,6 +42,7 @@ class MpiExchange final : public RankExchange<D> {
   const ExchangeTimes& times() const override { return times_; }
   std::unique_ptr<LinearSolver> pressure_solver(const Numerics& numerics) override;
   std::pair<std::size_t, std::size_t> owned_range() const override;
+  std::pair<double, double> halo_copies_range() const override;
 
   double sum(double local) const override { return reduce(local, MPI_SUM); }
   double max(double local) const override { return reduce(local, MPI_MAX); }
@@ -72,6 +74,8 @@ class MpiExchange final : public RankExchange<D> {
   Halo<D> halo_;
   GlobalRows rows_;
   ExchangeTimes times_;
+  double copies_ = 0.0;  // the halo's copies, summed over its builds
+  int builds_ = 0;
   mutable std::vector<double> gathered_;  // sum_in_rank_order's: every rank's values, rank after rank
 };
 

@@ -84,6 +84,7 @@ struct RunSummary {
   std::int64_t solid_particles = 0;
   int ranks = 1;  // MPI ranks of a distributed run, and the fewest and most particles a rank owned at the end
   std::int64_t rank_particles_min = 0, rank_particles_max = 0;
+  double halo_copies_min = 0.0, halo_copies_max = 0.0;  // a rank's halo copies, mean over the steps
   ExchangeTimes exchange;  // rank 0's, in a distributed run
   double resolution = 0.0;
   double reynolds = 0.0;

@@ -50,9 +50,9 @@ std::string json_scales(const std::optional<PhysicalScales>& s, int dimension) {
 
 template <int D>
 std::string json_value(Vec<D> v) {
-  std::string out = "[" + json_number(v[0]);
-  for (int k = 1; k < D; ++k) out += "," + json_number(v[k]);
-  return out + "]";
+  std::string out = "[";
+  for (int k = 0; k < D; ++k) out.append(k > 0 ? "," : "").append(json_number(v[k]));
+  return out.append("]");
 }
 std::string json_value(double v) { return json_number(v); }
 std::string json_value(const Quaternion& q) {
@@ -170,6 +170,8 @@ std::string summary_json(const RunSummary<D>& s) {
     key("exchange_seconds", fmt::format(R"({{"migration":{},"halo":{},"refresh":{}}})",
                                         json_number(s.exchange.migration), json_number(s.exchange.halo),
                                         json_number(s.exchange.refresh)));
+  if (s.ranks > 1)
+    key("halo_copies", fmt::format("[{}, {}]", json_number(s.halo_copies_min), json_number(s.halo_copies_max)));
   return out + "}\n";
 }
 

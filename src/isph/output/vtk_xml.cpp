@@ -97,24 +97,38 @@ PvdSeries::PvdSeries(const std::filesystem::path& output_dir, std::string_view n
   std::filesystem::create_directories(dir_ / "snapshots");
 }
 
-std::string PvdSeries::file_name(std::size_t k, int part) const {
-  return parts_ > 1 ? fmt::format("snapshots/{}_{:05d}_{:04d}.{}", name_, k, part, extension_)
-                    : fmt::format("snapshots/{}_{:05d}.{}", name_, k, extension_);
+std::string PvdSeries::file_name(std::size_t k, int part, int parts) const {
+  return parts > 1 ? fmt::format("snapshots/{}_{:05d}_{:04d}.{}", name_, k, part, extension_)
+                   : fmt::format("snapshots/{}_{:05d}.{}", name_, k, extension_);
+}
+
+int PvdSeries::parts_on_disk(std::size_t k) const {
+  if (std::filesystem::exists(dir_ / file_name(k, 0, 1))) return 1;
+  int parts = 0;
+  while (std::filesystem::exists(dir_ / file_name(k, parts, 2))) ++parts;
+  return parts;
 }
 
 void PvdSeries::resume(const std::vector<double>& times) {
   times_ = times;
-  for (std::size_t k = times_.size(); std::filesystem::remove(dir_ / file_name(k, part_)); ++k) {
+  parts_of_.resize(times_.size());
+  for (std::size_t k = 0; k < times_.size(); ++k) parts_of_[k] = std::max(parts_on_disk(k), 1);
+  for (std::size_t k = times_.size(); std::filesystem::remove(dir_ / file_name(k, part_, parts_)); ++k) {
   }
-  if (part_ == 0) write_file_atomically(path_, text());
+  if (part_ != 0) return;
+  // Later files in another number of parts (a run that stopped on another number of ranks).
+  for (std::size_t k = times_.size(); const int parts = parts_on_disk(k); ++k)
+    for (int part = 0; part < parts; ++part) std::filesystem::remove(dir_ / file_name(k, part, parts));
+  write_file_atomically(path_, text());
 }
 
 std::vector<double> PvdSeries::times() const { return times_; }
 
 std::filesystem::path PvdSeries::write_next(const std::string& text, double t) {
-  const std::string file = file_name(times_.size(), part_);
+  const std::string file = file_name(times_.size(), part_, parts_);
   write_file_atomically(dir_ / file, text);
   times_.push_back(t);
+  parts_of_.push_back(parts_);
   if (part_ == 0) write_file_atomically(path_, this->text());
   return dir_ / file;
 }
@@ -125,9 +139,9 @@ std::string PvdSeries::text() const {
       "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
       "  <Collection>\n";
   for (std::size_t k = 0; k < times_.size(); ++k)
-    for (int part = 0; part < parts_; ++part)
+    for (int part = 0; part < parts_of_[k]; ++part)
       fmt::format_to(std::back_inserter(out), "    <DataSet timestep=\"{:.10g}\" part=\"{}\" file=\"{}\"/>\n",
-                     times_[k], part, file_name(k, part));
+                     times_[k], part, file_name(k, part, parts_of_[k]));
   return out + "  </Collection>\n</VTKFile>\n";
 }
 

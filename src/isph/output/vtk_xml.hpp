@@ -55,7 +55,8 @@ class PvdSeries {
   std::filesystem::path write_next(const std::string& text, double t);
 
   // Continues a series whose first times.size() files stand (those a checkpoint saw): the .pvd is rewritten
-  // to list them, and later files of the series are removed.
+  // to list them, in as many parts as each was written in (a run resumed on another number of ranks), and
+  // later files of the series are removed.
   void resume(const std::vector<double>& times);
   std::vector<double> times() const;
 
@@ -64,13 +65,16 @@ class PvdSeries {
 
  private:
   std::string text() const;
-  // Of the k-th file of a part, relative to the .pvd's folder.
-  std::string file_name(std::size_t k, int part) const;
+  // Of the k-th file of a part of `parts`, relative to the .pvd's folder.
+  std::string file_name(std::size_t k, int part, int parts) const;
+  // The parts the k-th time stands in on disk: 1 for one file, its parts' count, or 0 for none.
+  int parts_on_disk(std::size_t k) const;
 
   std::filesystem::path dir_, path_;
   std::string name_, extension_;
   int part_, parts_;
   std::vector<double> times_;
+  std::vector<int> parts_of_;  // of each time: how many parts it was written in
 };
 
 }  // namespace isph

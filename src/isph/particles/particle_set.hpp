@@ -34,6 +34,11 @@ struct ParticleSet {
   void resize(std::size_t n) {
     for_each_field([n](std::string_view, auto& field, bool) { field.resize(n); });
   }
+  // The memory of particles no longer held given back (resize keeps it): a rank's share of a layout that
+  // every rank made whole.
+  void shrink_to_fit() {
+    for_each_field([](std::string_view, auto& field, bool) { field.shrink_to_fit(); });
+  }
 
   // The registry: f(name, field, written_to_snapshots) for every persistent field.
   template <class F>

@@ -69,30 +69,79 @@ std::string header_text(std::uintmax_t bytes, std::uint32_t crc) {
 
 // ---- writing
 
+// The file access of a checkpoint: HDF5's MPI-IO driver on the run's ranks where several write one file.
+hid_t file_access(CheckpointShare share) {
+  const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+#ifdef H5_HAVE_PARALLEL
+  if (share.parts > 1) H5Pset_fapl_mpio(access, MPI_COMM_WORLD, MPI_INFO_NULL);
+#else
+  (void)share;
+#endif
+  return access;
+}
+
 class Writer {
  public:
-  explicit Writer(const std::filesystem::path& path) : path_(path) {}
+  // share: this process's part of the particles; several parts write one file together (MPI-IO).
+  Writer(const std::filesystem::path& path, CheckpointShare share, std::size_t own_particles)
+      : path_(path), parallel_(share.parts > 1), lead_(share.part == 0), own_(own_particles) {
+#ifdef H5_HAVE_PARALLEL
+    if (parallel_) {
+      unsigned long long mine = own_, before = 0, all = 0;
+      MPI_Exscan(&mine, &before, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+      MPI_Allreduce(&mine, &all, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+      offset_ = share.part == 0 ? 0 : before;  // MPI_Exscan leaves rank 0's undefined
+      total_ = all;
+      H5Pset_dxpl_mpio(transfer_, H5FD_MPIO_COLLECTIVE);
+    }
+#endif
+    if (!parallel_) total_ = own_;
+  }
 
+  // A dataset of `total` rows, of which this process writes [offset, offset + count) from `data`.
   template <class T>
-  void array(hid_t where, const char* name, const T* data, std::size_t rows, std::size_t columns = 1) {
-    const hsize_t dims[2] = {rows, columns};
-    Handle space(H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr), H5Sclose);
+  void write(hid_t where, const char* name, const T* data, hsize_t total, hsize_t offset, hsize_t count,
+             std::size_t columns) {
+    const int rank = columns == 1 ? 1 : 2;
+    const hsize_t dims[2] = {total, columns};
+    Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
     Handle set(H5Dcreate2(where, name, memory_type<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                H5Dclose);
-    check(set.valid() && H5Dwrite(set, memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0, name);
+    check(set.valid(), name);
+    if (!parallel_) {
+      check(H5Dwrite(set, memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0, name);
+      return;
+    }
+    const hsize_t start[2] = {offset, 0}, size[2] = {count, columns};
+    Handle memory(H5Screate_simple(rank, size, nullptr), H5Sclose);
+    if (count == 0) {
+      H5Sselect_none(space);
+      H5Sselect_none(memory);
+    } else {
+      H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, size, nullptr);
+    }
+    check(H5Dwrite(set, memory_type<T>(), memory, space, transfer_, data) >= 0, name);
+  }
+  // What is one for the run: rank 0's (its size too), the same on every rank of a serial file.
+  template <class T>
+  void array(hid_t where, const char* name, const T* data, std::size_t rows, std::size_t columns = 1) {
+    const hsize_t total = lead_size(rows);
+    write(where, name, data, total, 0, lead_ ? total : 0, columns);
   }
   template <class T>
   void array(hid_t where, const char* name, const std::vector<T>& v) {
     array(where, name, v.data(), v.size());
   }
-  template <int D>
-  void array(hid_t where, const char* name, const std::vector<Vec<D>>& v) {
-    static_assert(sizeof(Vec<D>) == D * sizeof(double), "Vec<D> is D doubles");
-    array(where, name, reinterpret_cast<const double*>(v.data()), v.size(), D);
+  // A particle field: this process's rows of the file's.
+  template <class T>
+  void particle_field(hid_t where, const char* name, const std::vector<T>& v) {
+    write(where, name, v.data(), total_, offset_, own_, 1);
   }
-  // A list of texts as one fixed-length string, each ended by a line break: read as it stands by h5dump,
-  // and kept out of HDF5's global heap (where variable-length strings live, and which crafted files
-  // crash). A text must hold no line break (case values and --set arguments hold none).
+  template <int D>
+  void particle_field(hid_t where, const char* name, const std::vector<Vec<D>>& v) {
+    static_assert(sizeof(Vec<D>) == D * sizeof(double), "Vec<D> is D doubles");
+    write(where, name, reinterpret_cast<const double*>(v.data()), total_, offset_, own_, D);
+  }
   void strings(hid_t where, const char* name, const std::vector<std::string>& v) {
     std::string text;
     for (const auto& s : v) {
@@ -100,12 +149,15 @@ class Writer {
       text += s + '\n';
     }
     if (text.empty()) text.push_back('\0');
+    text.resize(lead_size(text.size()), '\0');  // rank 0's is written
     Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(type, text.size());
     H5Tset_strpad(type, H5T_STR_NULLPAD);
     Handle space(H5Screate(H5S_SCALAR), H5Sclose);
     Handle set(H5Dcreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
-    check(set.valid() && H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()) >= 0, name);
+    check(set.valid(), name);
+    if (parallel_ && !lead_) H5Sselect_none(space);
+    check(H5Dwrite(set, type, space, space, parallel_ ? hid_t(transfer_) : H5P_DEFAULT, text.data()) >= 0, name);
   }
   template <class T>
   void attribute(hid_t where, const char* name, T value) {
@@ -134,9 +186,20 @@ class Writer {
   void check(bool ok, const char* what) const {
     if (!ok) throw std::runtime_error(fmt::format("cannot write checkpoint '{}' ({})", path_.string(), what));
   }
-
  private:
+  // Rank 0's count, which every rank creates a dataset of the run's with (the same on one process).
+  hsize_t lead_size(std::size_t mine) const {
+    unsigned long long n = mine;
+#ifdef H5_HAVE_PARALLEL
+    if (parallel_) MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+#endif
+    return n;
+  }
+
   std::filesystem::path path_;
+  bool parallel_, lead_;
+  hsize_t own_, offset_ = 0, total_ = 0;
+  Handle transfer_{H5Pcreate(H5P_DATASET_XFER), H5Pclose};
   std::vector<hid_t> groups_;
 };
 
@@ -209,9 +272,15 @@ class Reader {
   }
   bool has(hid_t where, const char* name) const { return H5Lexists(where, name, H5P_DEFAULT) > 0; }
 
-  // A 1-D array (or n x columns) of a numeric type; refused unless it is there with that shape.
+  // Rows of an array: [first, first + count), or all of them.
+  struct Rows {
+    hsize_t first = 0, count = 0;
+    bool all = true;
+  };
+  // A 1-D array (or n x columns) of a numeric type, or the given rows of it; refused unless it is there with
+  // that shape (and those rows).
   template <class T>
-  std::vector<T> array(hid_t where, const char* name, std::size_t columns = 1) const {
+  std::vector<T> array(hid_t where, const char* name, std::size_t columns = 1, Rows rows = {}) const {
     if (!has(where, name)) refuse(fmt::format("it has no '{}'", name));
     Handle set(H5Dopen2(where, name, H5P_DEFAULT), H5Dclose);
     Handle space(H5Dget_space(set), H5Sclose);
@@ -223,14 +292,35 @@ class Reader {
     const H5T_class_t kind = H5Tget_class(type);
     if (!set.valid() || !shaped || (kind != H5T_FLOAT && kind != H5T_INTEGER))
       refuse(fmt::format("'{}' is not a numeric array of {} column(s)", name, columns));
-    std::vector<T> v(static_cast<std::size_t>(dims[0]) * columns);
-    if (!v.empty() && H5Dread(set, memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+    if (rows.all) {
+      std::vector<T> v(static_cast<std::size_t>(dims[0]) * columns);
+      if (!v.empty() && H5Dread(set, memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+        refuse(fmt::format("'{}' cannot be read", name));
+      return v;
+    }
+    if (rows.first + rows.count > dims[0]) refuse(fmt::format("'{}' has {} rows, not {}", name, dims[0], rows.first + rows.count));
+    std::vector<T> v(static_cast<std::size_t>(rows.count) * columns);
+    const hsize_t start[2] = {rows.first, 0}, size[2] = {rows.count, columns};
+    Handle memory(H5Screate_simple(rank, size, nullptr), H5Sclose);
+    H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, size, nullptr);
+    if (!v.empty() && H5Dread(set, memory_type<T>(), memory, space, H5P_DEFAULT, v.data()) < 0)
       refuse(fmt::format("'{}' cannot be read", name));
     return v;
   }
+  // The rows of an array (refused where it is none).
+  hsize_t length(hid_t where, const char* name) const {
+    if (!has(where, name)) refuse(fmt::format("it has no '{}'", name));
+    Handle set(H5Dopen2(where, name, H5P_DEFAULT), H5Dclose);
+    Handle space(H5Dget_space(set), H5Sclose);
+    hsize_t dims[2] = {0, 0};
+    const int rank = H5Sget_simple_extent_ndims(space);
+    if (!set.valid() || rank < 1 || rank > 2 || H5Sget_simple_extent_dims(space, dims, nullptr) != rank)
+      refuse(fmt::format("'{}' is not an array", name));
+    return dims[0];
+  }
   template <int D>
-  std::vector<Vec<D>> vectors(hid_t where, const char* name) const {
-    const std::vector<double> xs = array<double>(where, name, D);
+  std::vector<Vec<D>> vectors(hid_t where, const char* name, Rows rows = {}) const {
+    const std::vector<double> xs = array<double>(where, name, D, rows);
     std::vector<Vec<D>> v(xs.size() / D);
     for (std::size_t i = 0; i < v.size(); ++i) v[i] = make_vec<D>([&](int k) { return xs[D * i + k]; });
     return v;
@@ -366,17 +456,22 @@ int dimension_of(hid_t file, const Reader& r) {
 
 template <int D>
 void write_checkpoint(const std::filesystem::path& path, const CaseOfRun& case_of, const State<D>& state,
-                      const SolverMemory* solver_memory, const RunProgress& run_progress) {
+                      const SolverMemory* solver_memory, const RunProgress& run_progress, CheckpointShare share) {
   const SolverMemory none;
   const SolverMemory& memory = solver_memory ? *solver_memory : none;
   quiet_hdf5();
   std::filesystem::path tmp = path;
   tmp += ".tmp";
+#ifndef H5_HAVE_PARALLEL
+  if (share.parts > 1)
+    throw std::runtime_error(fmt::format("cannot write checkpoint '{}' on {} ranks: this isph's HDF5 is not "
+                                         "the MPI build (libhdf5-openmpi-dev)", path.string(), share.parts));
+#endif
   {
-    Handle properties(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+    Handle properties(H5Pcreate(H5P_FILE_CREATE), H5Pclose), access(file_access(share), H5Pclose);
     H5Pset_userblock(properties, user_block);
-    Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, properties, H5P_DEFAULT), H5Fclose);
-    Writer w(tmp);
+    Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, properties, access), H5Fclose);
+    Writer w(tmp, share, state.particles.size());  // after the file: its groups are closed first
     w.check(file.valid(), "creating it");
     w.attribute(file, "format", std::int32_t{checkpoint_format});
     w.attribute(file, "dimension", std::int32_t{D});
@@ -396,8 +491,9 @@ void write_checkpoint(const std::filesystem::path& path, const CaseOfRun& case_o
     w.strings(case_group, "overrides", case_of.overrides);
 
     const hid_t particles = w.group(file, "particles");
-    state.particles.for_each_field(
-        [&](std::string_view name, const auto& field, bool) { w.array(particles, std::string(name).c_str(), field); });
+    state.particles.for_each_field([&](std::string_view name, const auto& field, bool) {
+      w.particle_field(particles, std::string(name).c_str(), field);
+    });
 
     const hid_t bodies = w.group(file, "bodies");
     std::vector<double> rows;
@@ -415,12 +511,18 @@ void write_checkpoint(const std::filesystem::path& path, const CaseOfRun& case_o
     RunProgress progress = run_progress;  // for_each_value hands out references
     progress.for_each_value([&](const char* name, const auto& value) { w.array(run, name, values_of(value)); });
   }
-  seal(tmp);
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec)
-    throw std::runtime_error(fmt::format("cannot rename '{}' to '{}': {}", tmp.string(), path.string(), ec.message()));
-  sync_directory(path.parent_path());
+  if (share.part == 0) {
+    seal(tmp);
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec)
+      throw std::runtime_error(
+          fmt::format("cannot rename '{}' to '{}': {}", tmp.string(), path.string(), ec.message()));
+    sync_directory(path.parent_path());
+  }
+#ifdef H5_HAVE_PARALLEL
+  if (share.parts > 1) MPI_Barrier(MPI_COMM_WORLD);  // every rank returns once the file stands
+#endif
 }
 
 int checkpoint_dimension(const std::filesystem::path& path) {
@@ -433,7 +535,7 @@ int checkpoint_dimension(const std::filesystem::path& path) {
 }
 
 template <int D>
-Checkpoint<D> read_checkpoint(const std::filesystem::path& path) {
+Checkpoint<D> read_checkpoint(const std::filesystem::path& path, CheckpointShare share) {
   quiet_hdf5();
   Reader r(path);
   check_seal(path, r);
@@ -456,20 +558,23 @@ Checkpoint<D> read_checkpoint(const std::filesystem::path& path) {
   c.case_of.overrides = r.strings(case_group, "overrides");
 
   const hid_t particles = r.group(file, "particles");
-  std::size_t n = 0;
-  bool first = true;
+  const hsize_t n = r.length(particles, "position");
+  if (n == 0) r.refuse("it holds no particles");
+  Reader::Rows share_rows;  // this share's: [part n / parts, (part + 1) n / parts)
+  if (share.parts > 1) {
+    const auto bound = [&](int part) { return n * static_cast<hsize_t>(part) / static_cast<hsize_t>(share.parts); };
+    share_rows = {bound(share.part), bound(share.part + 1) - bound(share.part), false};
+  }
   c.state.particles.for_each_field([&](std::string_view name, auto& field, bool) {
     using T = typename std::decay_t<decltype(field)>::value_type;
     const std::string key(name);
+    if (const hsize_t length = r.length(particles, key.c_str()); length != n)
+      r.refuse(fmt::format("particle field '{}' has {} entries, position {}", key, length, n));
     if constexpr (std::is_same_v<T, Vec<D>>)
-      field = r.template vectors<D>(particles, key.c_str());
+      field = r.template vectors<D>(particles, key.c_str(), share_rows);
     else
-      field = r.array<T>(particles, key.c_str());
-    if (first) n = field.size();
-    first = false;
-    if (field.size() != n) r.refuse(fmt::format("particle field '{}' has {} entries, position {}", key, field.size(), n));
+      field = r.array<T>(particles, key.c_str(), 1, share_rows);
   });
-  if (n == 0) r.refuse("it holds no particles");
 
   const hid_t bodies = r.group(file, "bodies");
   const std::vector<double> rows = r.array<double>(bodies, "state", state_numbers<D>);
@@ -481,12 +586,14 @@ Checkpoint<D> read_checkpoint(const std::filesystem::path& path) {
       r.refuse(fmt::format("a particle has phase {} with {} bodies", phase, c.state.bodies.size()));
 
   const hid_t solver = r.group(file, "solver");
-  c.solver.hierarchy_matrix.row_start = r.array<std::int32_t>(solver, "row_start");
-  c.solver.hierarchy_matrix.column = r.array<std::int32_t>(solver, "column");
-  c.solver.hierarchy_matrix.value = r.array<double>(solver, "value");
-  c.solver.solves_on_hierarchy = r.attribute<std::int32_t>(solver, "solves_on_hierarchy");
-  c.solver.fresh_iterations = r.attribute<std::int32_t>(solver, "fresh_iterations");
-  if (!fits(c.solver.hierarchy_matrix, n)) r.refuse("its pressure solver's matrix does not fit its particles");
+  if (share.parts == 1) {  // a share continues with a hierarchy of its ranks' own
+    c.solver.hierarchy_matrix.row_start = r.array<std::int32_t>(solver, "row_start");
+    c.solver.hierarchy_matrix.column = r.array<std::int32_t>(solver, "column");
+    c.solver.hierarchy_matrix.value = r.array<double>(solver, "value");
+    c.solver.solves_on_hierarchy = r.attribute<std::int32_t>(solver, "solves_on_hierarchy");
+    c.solver.fresh_iterations = r.attribute<std::int32_t>(solver, "fresh_iterations");
+    if (!fits(c.solver.hierarchy_matrix, n)) r.refuse("its pressure solver's matrix does not fit its particles");
+  }
 
   const hid_t run = r.group(file, "run");
   c.progress.for_each_value([&](const char* name, auto& value) {
@@ -496,10 +603,10 @@ Checkpoint<D> read_checkpoint(const std::filesystem::path& path) {
 }
 
 template void write_checkpoint(const std::filesystem::path&, const CaseOfRun&, const State<2>&, const SolverMemory*,
-                               const RunProgress&);
+                               const RunProgress&, CheckpointShare);
 template void write_checkpoint(const std::filesystem::path&, const CaseOfRun&, const State<3>&, const SolverMemory*,
-                               const RunProgress&);
-template Checkpoint<2> read_checkpoint<2>(const std::filesystem::path&);
-template Checkpoint<3> read_checkpoint<3>(const std::filesystem::path&);
+                               const RunProgress&, CheckpointShare);
+template Checkpoint<2> read_checkpoint<2>(const std::filesystem::path&, CheckpointShare);
+template Checkpoint<3> read_checkpoint<3>(const std::filesystem::path&, CheckpointShare);
 
 }  // namespace isph

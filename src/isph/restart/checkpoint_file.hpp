@@ -35,6 +35,15 @@ struct CaseOfRun {
   std::vector<std::string> overrides;                        // "key=value", in the order applied
 };
 
+// One rank's share of a checkpoint in a run on several MPI ranks (the ranks of MPI_COMM_WORLD, the run's):
+// `part` of `parts`. Written by all ranks together into one file (HDF5's MPI-IO driver; docs/decisions.md,
+// "Checkpoints over ranks"), each rank's own particles in rank order; read back by any number of ranks, each
+// the rows [part N / parts, (part + 1) N / parts). One process: the whole, part 0 of 1.
+struct CheckpointShare {
+  int part = 0;
+  int parts = 1;
+};
+
 template <int D = 2>
 struct Checkpoint {
   CaseOfRun case_of;
@@ -46,16 +55,17 @@ struct Checkpoint {
 // Writes path atomically: PATH.tmp is written, synced to the disk and renamed over PATH, so that a
 // checkpoint is either complete or absent. The parts are written where they stand (nothing is copied);
 // solver may be nullptr (a solver without memory). std::runtime_error naming the path where it cannot be
-// written.
+// written. With a share of several parts every rank calls it alike with its own particles; what is one for
+// the run (the case, the bodies, the clock, the run's progress) is rank 0's, which also seals and renames.
 template <int D>
 void write_checkpoint(const std::filesystem::path& path, const CaseOfRun& case_of, const State<D>& state,
-                      const SolverMemory* solver, const RunProgress& progress);
+                      const SolverMemory* solver, const RunProgress& progress, CheckpointShare share = {});
 
-// Reads one back. InputError naming the file and why it is refused: not an isph checkpoint, truncated,
-// corrupt (its checksum), another format version, of another dimension than D, or contents that do not fit
-// together.
+// Reads one back, or a share of its particles (then without the pressure solver's memory, which is of the
+// whole). InputError naming the file and why it is refused: not an isph checkpoint, truncated, corrupt (its
+// checksum), another format version, of another dimension than D, or contents that do not fit together.
 template <int D = 2>
-Checkpoint<D> read_checkpoint(const std::filesystem::path& path);
+Checkpoint<D> read_checkpoint(const std::filesystem::path& path, CheckpointShare share = {});
 
 // The dimension of the run that wrote a checkpoint (2 or 3), the file's seal checked first; InputError as
 // read_checkpoint.

@@ -18,10 +18,10 @@ namespace {
 // The checkpoint taken with the case it came from, or InputError saying why not.
 template <int D>
 ResumePoint<D> take(const std::filesystem::path& file, const std::filesystem::path& case_file,
-                    const std::vector<std::string>& overrides) {
+                    const std::vector<std::string>& overrides, CheckpointShare share) {
   ResumePoint<D> point;
   point.file = file;
-  point.checkpoint = read_checkpoint<D>(file);
+  point.checkpoint = read_checkpoint<D>(file, share);
   Checkpoint<D>& k = point.checkpoint;
   k.case_of.overrides.insert(k.case_of.overrides.end(), overrides.begin(), overrides.end());
   point.model = read_case_file<D>(case_file, k.case_of.overrides);
@@ -54,9 +54,9 @@ ResumePoint<D> take(const std::filesystem::path& file, const std::filesystem::pa
 
 // The same for a run of the dimension its checkpoint says.
 AnyResumePoint take_any(const std::filesystem::path& file, const std::filesystem::path& case_file,
-                        const std::vector<std::string>& overrides) {
-  if (checkpoint_dimension(file) == 3) return take<3>(file, case_file, overrides);
-  return take<2>(file, case_file, overrides);
+                        const std::vector<std::string>& overrides, CheckpointShare share) {
+  if (checkpoint_dimension(file) == 3) return take<3>(file, case_file, overrides, share);
+  return take<2>(file, case_file, overrides, share);
 }
 
 }  // namespace
@@ -70,11 +70,11 @@ bool may_change_on_resume(std::string_view key) {
 }
 
 AnyResumePoint find_resume_point(const std::filesystem::path& dir, const std::vector<std::string>& overrides,
-                              const std::optional<std::filesystem::path>& chosen) {
+                              const std::optional<std::filesystem::path>& chosen, CheckpointShare share) {
   const auto case_file = dir / "case.toml";
   if (!std::filesystem::is_regular_file(case_file))
     throw InputError(fmt::format("'{}' is not a run folder: it has no case.toml", dir.string()));
-  if (chosen) return take_any(*chosen, case_file, overrides);
+  if (chosen) return take_any(*chosen, case_file, overrides, share);
 
   std::vector<std::filesystem::path> files;
   const auto folder = checkpoint_folder(dir);
@@ -86,7 +86,7 @@ AnyResumePoint find_resume_point(const std::filesystem::path& dir, const std::ve
   std::vector<std::string> refused;
   for (const auto& file : files) {
     try {
-      AnyResumePoint point = take_any(file, case_file, overrides);
+      AnyResumePoint point = take_any(file, case_file, overrides, share);
       std::visit([&](auto& p) { p.refused = std::move(refused); }, point);
       return point;
     } catch (const InputError& e) {

@@ -26,9 +26,11 @@ using AnyResumePoint = std::variant<ResumePoint<2>, ResumePoint<3>>;
 // The keys a resumed run may set anew; every other key must be what the checkpoint's case had.
 bool may_change_on_resume(std::string_view key);
 
-// The checkpoint `chosen`, or else the newest of the folder's that can be taken. InputError where the
-// folder has no case.toml or no checkpoint, or where none can be taken, with every refusal's reason.
+// The checkpoint `chosen`, or else the newest of the folder's that can be taken, its particles this
+// process's share (restart/checkpoint_file.hpp). InputError where the folder has no case.toml or no
+// checkpoint, or where none can be taken, with every refusal's reason.
 AnyResumePoint find_resume_point(const std::filesystem::path& run_directory, const std::vector<std::string>& overrides,
-                              const std::optional<std::filesystem::path>& chosen = std::nullopt);
+                              const std::optional<std::filesystem::path>& chosen = std::nullopt,
+                              CheckpointShare share = {});
 
 }  // namespace isph

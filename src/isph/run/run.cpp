@@ -77,12 +77,17 @@ void draw_plots(const std::filesystem::path& dir) {
 
 // The case's Simulation: on this process alone, or, where mpirun started several ranks, this rank's share of
 // a distributed run (docs/decisions.md, "Particles over MPI ranks").
+// A resumed run's from its checkpoint's state: the whole, or this rank's share of it (checkpoint_share).
 template <int D>
-std::unique_ptr<Simulation<D>> make_simulation(const Model<D>& c) {
+std::unique_ptr<Simulation<D>> make_simulation(const Model<D>& c, std::optional<State<D>> resumed) {
 #ifdef ISPH_HAVE_DISTRIBUTION
-  if (started_on_several_ranks())
-    return std::make_unique<Simulation<D>>(c, std::make_unique<MpiExchange<D>>(MPI_COMM_WORLD, c.domain));
+  if (started_on_several_ranks()) {
+    auto ranks = std::make_unique<MpiExchange<D>>(MPI_COMM_WORLD, c.domain);
+    if (resumed) return std::make_unique<Simulation<D>>(c, std::move(*resumed), std::move(ranks));
+    return std::make_unique<Simulation<D>>(c, std::move(ranks));
+  }
 #endif
+  if (resumed) return std::make_unique<Simulation<D>>(c, std::move(*resumed));
   return std::make_unique<Simulation<D>>(c);
 }
 
@@ -96,32 +101,24 @@ class RunLoop {
       : c_(c), options_(options), start_(Clock::now()), last_checkpoint_(start_) {
     std::filesystem::create_directories(options_.directory);
     const bool resumed = from.has_value();
-#ifdef ISPH_HAVE_DISTRIBUTION
-    if (resumed && started_on_several_ranks())
-      throw InputError("isph resume: not yet on several MPI ranks; resume the run without mpirun");
-#endif
     if (resumed) {
       progress_ = from->progress;
       overrides_ = from->case_of.overrides;
       summary_.resumed_from = from->state.step;
-      sim_ = std::make_unique<Simulation<D>>(c_, std::move(from->state));
-      sim_->restore_solver(from->solver);
+      sim_ = make_simulation(c_, std::optional<State<D>>(std::move(from->state)));
+      if (!sim_->ranks()) sim_->restore_solver(from->solver);  // a share has none (read_checkpoint)
     } else {
       overrides_ = options_.overrides;
-      sim_ = make_simulation(c_);
-      // A distributed run's files that are one for the run are rank 0's; each rank writes its snapshots.
-      if (const RankExchange<D>* ranks = sim_->ranks()) {
-        lead_ = ranks->rank() == 0;
-        summary_.ranks = ranks->ranks();
-        if (lead_ && c_.output.checkpoints)
-          std::fprintf(stderr, "isph: on %d MPI ranks no checkpoints are written yet (output.checkpoints)\n",
-                       ranks->ranks());
-      }
-      if (lead_) {
-        std::filesystem::remove(options_.directory / "summary.json");  // an earlier run's, if any
-        if (!options_.case_text.empty())
-          write_file_atomically(options_.directory / "case.toml", options_.case_text);
-      }
+      sim_ = make_simulation<D>(c_, std::nullopt);
+    }
+    // A distributed run's files that are one for the run are rank 0's; each rank writes its snapshots.
+    if (const RankExchange<D>* ranks = sim_->ranks()) {
+      lead_ = ranks->rank() == 0;
+      summary_.ranks = ranks->ranks();
+    }
+    if (!resumed && lead_) {
+      std::filesystem::remove(options_.directory / "summary.json");  // an earlier run's, if any
+      if (!options_.case_text.empty()) write_file_atomically(options_.directory / "case.toml", options_.case_text);
     }
     t_start_ = sim_->time();
     summary_.case_name = c_.name;
@@ -224,12 +221,14 @@ class RunLoop {
 
   bool periodic_snapshots() const { return snapshots_ && c_.output.snapshot_interval > 0.0; }
 
-  bool checkpoints() const { return c_.output.checkpoints && !sim_->ranks(); }
+  bool checkpoints() const { return c_.output.checkpoints; }
 
   bool checkpoint_due() const {
     if (!checkpoints()) return false;
     const double wall = c_.output.checkpoint_wall_interval;
-    return sim_->time() >= progress_.next_checkpoint - 1e-9 || (wall > 0.0 && seconds_since(last_checkpoint_) >= wall);
+    const bool due = sim_->time() >= progress_.next_checkpoint - 1e-9 ||
+                     (wall > 0.0 && seconds_since(last_checkpoint_) >= wall);
+    return max_over_ranks(sim_->ranks(), due ? 1.0 : 0.0) > 0.0;  // every rank's clock: at the first's
   }
 
   void step() {
@@ -300,18 +299,21 @@ class RunLoop {
     std::filesystem::create_directories(folder);
     RunProgress now = progress_;
     now.body_means = body_means_->saved();
-    now.history_bytes = static_cast<double>(history_->size());
+    now.history_bytes = history_ ? static_cast<double>(history_->size()) : 0.0;  // rank 0's is written
     now.bodies_bytes = bodies_csv_ ? static_cast<double>(bodies_csv_->size()) : 0.0;
     if (snapshots_) now.snapshot_times = snapshots_->times();
     if (figure_series_) now.outline_times = figure_series_->times();
     now.wall_seconds = progress_.wall_seconds + seconds_since(start_);
     now.times = progress_.times + sim_->times() + output_time_;
+    const RankExchange<D>* ranks = sim_->ranks();
     write_checkpoint(folder / checkpoint_name(sim_->steps()), {c_.name, model_listing(c_), overrides_},
-                     sim_->state(), sim_->solver_memory(), now);
+                     sim_->state(), sim_->solver_memory(), now,
+                     ranks ? CheckpointShare{ranks->rank(), ranks->ranks()} : CheckpointShare{});
     last_checkpoint_ = Clock::now();
     last_checkpoint_step_ = sim_->steps();
     progress_.next_checkpoint = next_after(sim_->time(), checkpoint_interval());
 
+    if (!lead_) return;
     std::vector<std::filesystem::path> kept;
     for (const auto& entry : std::filesystem::directory_iterator(folder))
       if (entry.path().extension() == ".h5") kept.push_back(entry.path());
@@ -354,6 +356,7 @@ class RunLoop {
       const auto [least, most] = ranks->owned_range();
       summary_.rank_particles_min = static_cast<std::int64_t>(least);
       summary_.rank_particles_max = static_cast<std::int64_t>(most);
+      std::tie(summary_.halo_copies_min, summary_.halo_copies_max) = ranks->halo_copies_range();
     }
     if (!lead_) return;
     write_summary_json(options_.directory / "summary.json", summary_);

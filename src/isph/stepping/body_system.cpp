@@ -31,7 +31,7 @@ void BodySystem<D>::set_up(State<D>& state, bool resumed) {
   isph::collect_members(particles, state.bodies);
   for (std::size_t b = 0; b < state.bodies.size(); ++b) {
     auto& body = state.bodies[b];
-    if (body.members.empty())
+    if (sum_over_ranks(ranks_, static_cast<double>(body.members.size())) == 0.0)
       throw InputError(fmt::format("bodies.{}: the body holds no particle at this resolution", b));
     if (!resumed)
       set_reference_shape(body, particles, model_.bodies[b].center, model_.domain,

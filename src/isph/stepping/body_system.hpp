@@ -24,10 +24,11 @@ class BodySystem {
   explicit BodySystem(const Model<D>& model);
 
   // Takes the bodies of `state` onto its particles: members, the reference shape (a new run: not `resumed`),
-  // held motions, shapes and contact partners. InputError where a body holds no particle.
+  // held motions, shapes and contact partners. InputError where a body holds no particle (on any rank).
   void set_up(State<D>& state, bool resumed);
-  // A distributed run's rank, once it keeps its share of the particles (set up on the whole layout, which
-  // every rank made alike): from then on a body's members are its particles this rank owns, and every sum
+  // A distributed run's rank, once it keeps its share of the particles (a new run's bodies are set up on the
+  // whole layout, which every rank made alike; a resumed run's on the share): from then on a body's members
+  // are its particles this rank owns, and every sum
   // over them is taken over the ranks, in rank order, so that each rank holds the same body states bit for
   // bit (docs/decisions.md, "Particles over MPI ranks").
   void share(State<D>& state, const OverRanks* ranks) {

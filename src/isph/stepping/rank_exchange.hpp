@@ -25,6 +25,9 @@ class RankExchange : public OverRanks {
   // Of a layout that every rank made alike, keeps this rank's share (ids rank, rank + ranks, ...), which the
   // first gather_own partitions.
   virtual void keep_share(ParticleSet<D>& particles) = 0;
+  // A share read from a checkpoint (restart/checkpoint_file.hpp): kept as it stands, which the first
+  // gather_own partitions.
+  virtual void keep_read_share(const ParticleSet<D>& particles) = 0;
   // Drops the copies, re-partitions where the parts' imbalance passes the threshold (and at the first call),
   // and sends each particle to the rank whose part holds it now: afterwards `particles` holds this rank's
   // own particles alone. The partition is checked and the particles sent only where `regroup` (every rank
@@ -52,6 +55,8 @@ class RankExchange : public OverRanks {
   virtual const ExchangeTimes& times() const = 0;
   // The smallest and largest count of own particles over the ranks.
   virtual std::pair<std::size_t, std::size_t> owned_range() const = 0;
+  // The smallest and largest over the ranks of a rank's halo copies, their mean over the steps so far.
+  virtual std::pair<double, double> halo_copies_range() const = 0;
 };
 
 }  // namespace isph

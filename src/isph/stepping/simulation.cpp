@@ -60,6 +60,10 @@ Simulation<D>::Simulation(Model<D> model, std::unique_ptr<RankExchange<D>> ranks
     : Simulation(std::move(model), std::nullopt, std::move(ranks)) {}
 
 template <int D>
+Simulation<D>::Simulation(Model<D> model, State<D> share, std::unique_ptr<RankExchange<D>> ranks)
+    : Simulation(std::move(model), std::optional<State<D>>(std::move(share)), std::move(ranks)) {}
+
+template <int D>
 Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed, std::unique_ptr<RankExchange<D>> ranks)
     : model_(std::move(model)),
       ranks_(std::move(ranks)),
@@ -97,6 +101,16 @@ Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed, std::
     state_.bodies.resize(model_.bodies.size());
   }
   const StepProgress rest("setting up the bodies and the workspace");
+  // A distributed run's share: a checkpoint's is this rank's as it stands (the bodies set up on it, their
+  // sums over the ranks); a new layout is every rank's alike, the share kept after the bodies' set-up.
+  auto keep_share = [&] {
+    if (resumed)
+      ranks_->keep_read_share(particles);
+    else
+      ranks_->keep_share(particles);
+    bodies_.share(state_, ranks_.get());
+  };
+  if (ranks_ && resumed) keep_share();
   bodies_.set_up(state_, resumed.has_value());
   if (!resumed) {
     if (!model_.initial.at_rest()) set_initial_velocity();
@@ -107,12 +121,9 @@ Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed, std::
   // The bodies' state at the start of the step: advance() sets it every step; a phase called on its own (a
   // benchmark's) reads it as the state the simulation starts from, its initial motion included.
   bodies_.start_step(state_);
-  if (ranks_) {
-    ranks_->keep_share(particles);
-    bodies_.share(state_, ranks_.get());
-  }
+  if (ranks_ && !resumed) keep_share();
   const auto pinned = std::find(particles.id.begin(), particles.id.end(), state_.pinned_id);
-  if (pinned == particles.id.end() && !ranks_)
+  if (sum_over_ranks(ranks_.get(), pinned == particles.id.end() ? 0.0 : 1.0) == 0.0)
     throw InputError(fmt::format("the state has no particle {} (the pressure reference)", state_.pinned_id));
   pinned_ = pinned == particles.id.end() ? -1 : static_cast<std::int32_t>(pinned - particles.id.begin());
   if (ranks_)

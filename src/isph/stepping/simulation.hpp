@@ -42,6 +42,9 @@ class Simulation {
   // numerics.ppe_ranks). Between steps particles() holds the rank's own particles alone, and a body's
   // members() are its particles among them.
   Simulation(Model<D> model, std::unique_ptr<RankExchange<D>> ranks);
+  // One rank of a distributed run continued from its share of a checkpoint (CheckpointShare), on as many
+  // ranks as wrote it or on another number.
+  Simulation(Model<D> model, State<D> share, std::unique_ptr<RankExchange<D>> ranks);
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
