@@ -171,12 +171,31 @@ int end_every_rank(int status) {
 }
 
 // isph check (the case's size against this machine) or isph run, for a case of D dimensions.
+// The MPI ranks of this run, and how many of them share this machine (one process: 1 and 1).
+std::pair<int, int> ranks_of_run() {
+#ifdef ISPH_HAVE_DISTRIBUTION
+  if (isph::started_on_several_ranks()) {
+    int ranks = 1, here = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    MPI_Comm local;
+    MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &local);
+    MPI_Comm_size(local, &here);
+    MPI_Comm_free(&local);
+    return {ranks, here};
+  }
+#endif
+  return {1, 1};
+}
+
+// isph check's estimate is for `check_ranks` MPI ranks (--ranks), each on a machine like this one.
 template <int D>
-int check_or_run(const isph::Model<D>& c, bool check_only, const std::string& case_path, const std::string& out_dir,
-                 const std::vector<std::string>& overrides, isph::RunOptions& options) {
+int check_or_run(const isph::Model<D>& c, bool check_only, int check_ranks, const std::string& case_path,
+                 const std::string& out_dir, const std::vector<std::string>& overrides, isph::RunOptions& options) {
   // Both refuse a case too large for this machine: check is where a typo in the box should show.
-  const isph::RunSize size = isph::estimate_run_size(c);
-  const std::optional<double> available = isph::available_memory();
+  const auto [ranks, ranks_here] = check_only ? std::pair{check_ranks, 1} : ranks_of_run();
+  const isph::RunSize size = isph::estimate_run_size(c, ranks);
+  std::optional<double> available = isph::available_memory();
+  if (available) *available /= ranks_here;  // the ranks on this machine share its memory
   isph::check_run_size(c, size, available);
   if (check_only) {
     fmt::print("{}: valid ({}{} bod{}, d/dx = {:g}, end_time = {:g}); {}{}\n", case_path, D == 3 ? "3D, " : "",
@@ -216,6 +235,9 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "read and validate a case file, then exit");
   check->add_option("case", case_path, "case file (TOML)")->required();
   check->add_option("--set", overrides, "override a case key")->take_all();
+  int check_ranks = 1;
+  check->add_option("--ranks", check_ranks, "the memory a rank needs on this many MPI ranks (mpirun -np)")
+      ->check(CLI::Range(1, 1 << 20));
 
   std::string run_dir, checkpoint;
   auto* resume = app.add_subcommand("resume", "continue a stopped run from its latest valid checkpoint");
@@ -257,7 +279,7 @@ int main(int argc, char** argv) {
           any);
     }
     const isph::AnyModel model = isph::read_any_case_file(case_path, overrides);
-    return std::visit([&](const auto& c) { return check_or_run(c, check->parsed(), case_path, out_dir, overrides, options); },
+    return std::visit([&](const auto& c) { return check_or_run(c, check->parsed(), check_ranks, case_path, out_dir, overrides, options); },
                       model);
   } catch (const isph::InputError& e) {
     std::fprintf(stderr, "isph: error: %s\n", e.what());

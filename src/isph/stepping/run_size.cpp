@@ -42,6 +42,12 @@ constexpr double helper_bytes = 1300.0;             // per particle in the helpe
 // figure is scaled by it in 3D.
 constexpr double bytes_3d_over_2d = 3.3;
 
+// A rank of a distributed run takes more per particle it owns than one process does per particle: the
+// halo's copies, the rows' global columns and hypre's off-rank parts. Measured peaks of Taylor-Green at
+// 1000^2 (docs/performance.md): 2.01 GB on one process, 1.37 GB a rank on 2 ranks and 0.73 GB on 4, so
+// 1.37 and 1.46 times the one-process bytes over the ranks; rounded up.
+constexpr double distributed_over_one = 1.5;
+
 // The rows of the pressure matrix: the points within a kernel support of reach r dx, and the diagonal.
 template <int D>
 double row_entries(double reach) {
@@ -88,7 +94,7 @@ std::string count_text(double n) {
 }
 
 template <int D>
-RunSize estimate_run_size(const Model<D>& c) {
+RunSize estimate_run_size(const Model<D>& c, int ranks_of_run) {
   RunSize size;
   size.particles = layout_size_estimate(c);
   const double reach = kernel_support(c.numerics.kernel, c.h()) / c.dx();
@@ -96,6 +102,11 @@ RunSize estimate_run_size(const Model<D>& c) {
   double per_particle = bytes_per_particle(c.numerics.ppe_solver);
   if (c.numerics.viscous_step == ViscousStep::backward_euler) per_particle += implicit_viscosity_bytes;
   if constexpr (D == 3) per_particle *= bytes_3d_over_2d;
+  if (ranks_of_run > 1) {  // one rank's share, the particles dealt out evenly
+    size.ranks = ranks_of_run;
+    size.bytes = process_bytes + distributed_over_one * size.particles * per_particle / ranks_of_run;
+    return size;
+  }
   size.bytes = process_bytes + size.particles * per_particle;
   const int ranks = c.numerics.ppe_solver == LinearSolverKind::bicgstab_amg ? c.numerics.ppe_ranks : 1;
   if (ranks > 1)
@@ -116,6 +127,9 @@ std::optional<double> available_memory() {
 }
 
 std::string describe(const RunSize& size) {
+  if (size.ranks > 1)
+    return fmt::format("about {} particles and {} of memory a rank on {} MPI ranks", count_text(size.particles),
+                       gib(size.bytes), size.ranks);
   return fmt::format("about {} particles and {} of memory", count_text(size.particles), gib(size.bytes));
 }
 
@@ -131,10 +145,17 @@ void check_run_size(const Model<D>& c, const RunSize& size, std::optional<double
     const std::string against = c.numerics.memory_limit > 0.0
                                     ? fmt::format("numerics.memory_limit = {:g} GiB", c.numerics.memory_limit)
                                     : fmt::format("the {} this machine has available", gib(limit));
-    throw InputError(
-        fmt::format("{}, which need about {} of memory, more than {} (check domain.width, domain.height and "
-                    "numerics.resolution; numerics.memory_limit, in GiB, sets the limit)",
-                    the_case, gib(size.bytes), against));
+    // The fewest ranks (a power of two) on which a rank would fit in as much memory: on machines of its own.
+    int ranks = std::max(size.ranks, 1) * 2;
+    while (ranks < (1 << 20) && estimate_run_size(c, ranks).bytes > limit) ranks *= 2;
+    const std::string need = size.ranks > 1 ? fmt::format("about {} of memory a rank on {} MPI ranks",
+                                                          gib(size.bytes), size.ranks)
+                                            : fmt::format("about {} of memory", gib(size.bytes));
+    throw InputError(fmt::format(
+        "{}, which need {}, more than {} (check domain.width, domain.height and numerics.resolution; "
+        "numerics.memory_limit, in GiB, sets the limit); on {} MPI ranks with as much memory each (mpirun -np "
+        "{}, the ranks on machines of their own) a rank would need about {}",
+        the_case, need, against, ranks, ranks, gib(estimate_run_size(c, ranks).bytes)));
   }
   if (size.particles > index_limit || size.matrix_entries > index_limit)
     throw InputError(fmt::format(
@@ -143,8 +164,8 @@ void check_run_size(const Model<D>& c, const RunSize& size, std::optional<double
         the_case, count_text(size.matrix_entries)));
 }
 
-template RunSize estimate_run_size(const Model<2>&);
-template RunSize estimate_run_size(const Model<3>&);
+template RunSize estimate_run_size(const Model<2>&, int);
+template RunSize estimate_run_size(const Model<3>&, int);
 template void check_run_size(const Model<2>&, const RunSize&, std::optional<double>);
 template void check_run_size(const Model<3>&, const RunSize&, std::optional<double>);
 

@@ -13,18 +13,22 @@ namespace isph {
 struct RunSize {
   double particles = 0.0;
   double matrix_entries = 0.0;  // of the pressure matrix
-  double bytes = 0.0;           // at the peak, every process of the run together
+  double bytes = 0.0;           // at the peak: every process of the run together, or on ranks one rank's
+  int ranks = 1;                // the MPI ranks the particles are spread over (mpirun -np)
 };
 
+// On one process (with numerics.ppe_ranks' helpers), or for one of `ranks` MPI ranks of a distributed run.
 template <int D>
-RunSize estimate_run_size(const Model<D>& c);
+RunSize estimate_run_size(const Model<D>& c, int ranks = 1);
 
 // The memory this process could take now: MemAvailable of /proc/meminfo, or less where a control group
 // (cgroup v2 memory.max, v1 memory.limit_in_bytes) allows less; nullopt where neither can be read.
 std::optional<double> available_memory();
 
 // InputError naming the estimate unless the run fits: its bytes within numerics.memory_limit GiB (0: within
-// `available`, and no limit where that is unknown), its particles and matrix entries within 32-bit indices.
+// `available`, what this process may take, and no limit where that is unknown), its particles and matrix
+// entries within 32-bit indices. A run too large says on how many MPI ranks, each with as much memory, it
+// would fit.
 template <int D>
 void check_run_size(const Model<D>& c, const RunSize& size, std::optional<double> available);
 
