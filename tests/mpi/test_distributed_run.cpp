@@ -177,6 +177,13 @@ TEST(DistributedRun, TaylorGreenIn2dPeriodicWithShifting) {
   expect_rank_independent<2>({"verification/taylor_green", {"numerics.resolution=24", "numerics.reorder_interval=5"}, 20});
 }
 
+TEST(DistributedRun, TaylorGreenWithTheIncrementalProjection) {
+  expect_rank_independent<2>({"verification/taylor_green",
+                              {"numerics.resolution=24", "numerics.reorder_interval=5",
+                               "numerics.projection=\"incremental\""},
+                              20});
+}
+
 TEST(DistributedRun, PoiseuilleIn2dBetweenWallsWithTheNestedViscousForm) {
   expect_rank_independent<2>({"verification/poiseuille", {"numerics.resolution=16", "numerics.viscous_operator=\"nested\""}, 20});
 }

@@ -161,7 +161,6 @@ void Simulation<D>::refuse_what_is_not_distributed() const {
     throw InputError(fmt::format("{}: not yet on several MPI ranks; run this case without mpirun", what));
   };
   if (num.viscous_step == ViscousStep::backward_euler) refuse("numerics.viscous_step = \"implicit\"");
-  if (num.projection == Projection::incremental) refuse("numerics.projection = \"incremental\"");
   if (num.ppe_ranks > 1)
     throw InputError("numerics.ppe_ranks: under mpirun -np N the pressure is solved on the run's own N ranks; "
                      "remove numerics.ppe_ranks");
@@ -396,7 +395,11 @@ void Simulation<D>::correct(double dt) {
   ScopedTimer timer(times_.operators);
   auto& p = state_.particles;
   const bool increment = model_.numerics.projection == Projection::incremental;
-  refresh({"pressure"});  // the gradient reads the copies' pressure
+  // The gradient reads the copies' pressure, or its increment (the copies' pressure p^n came with the halo).
+  if (!increment)
+    refresh({"pressure"});
+  else if (ranks_)
+    ranks_->refresh(pressure_increment_);
   apply_pressure(increment ? pressure_increment_ : p.pressure, u_star_, u_new_, dt);
   if (increment) for_each_particle(own(), [&](std::size_t i) { p.pressure[i] += pressure_increment_[i]; });
   bodies_.project(state_, u_new_, true, state_.time + dt);
