@@ -279,8 +279,11 @@ int main(int argc, char** argv) {
           any);
     }
     const isph::AnyModel model = isph::read_any_case_file(case_path, overrides);
-    return std::visit([&](const auto& c) { return check_or_run(c, check->parsed(), check_ranks, case_path, out_dir, overrides, options); },
-                      model);
+    return std::visit(
+        [&](const auto& c) {
+          return check_or_run(c, check->parsed(), check_ranks, case_path, out_dir, overrides, options);
+        },
+        model);
   } catch (const isph::InputError& e) {
     std::fprintf(stderr, "isph: error: %s\n", e.what());
     return exit_input;

@@ -142,6 +142,9 @@ class Writer {
     static_assert(sizeof(Vec<D>) == D * sizeof(double), "Vec<D> is D doubles");
     write(where, name, reinterpret_cast<const double*>(v.data()), total_, offset_, own_, D);
   }
+  // A list of texts as one fixed-length string, each ended by a line break: read as it stands by h5dump,
+  // and kept out of HDF5's global heap (where variable-length strings live, and which crafted files
+  // crash). A text must hold no line break (case values and --set arguments hold none).
   void strings(hid_t where, const char* name, const std::vector<std::string>& v) {
     std::string text;
     for (const auto& s : v) {
@@ -186,6 +189,7 @@ class Writer {
   void check(bool ok, const char* what) const {
     if (!ok) throw std::runtime_error(fmt::format("cannot write checkpoint '{}' ({})", path_.string(), what));
   }
+
  private:
   // Rank 0's count, which every rank creates a dataset of the run's with (the same on one process).
   hsize_t lead_size(std::size_t mine) const {
@@ -298,7 +302,8 @@ class Reader {
         refuse(fmt::format("'{}' cannot be read", name));
       return v;
     }
-    if (rows.first + rows.count > dims[0]) refuse(fmt::format("'{}' has {} rows, not {}", name, dims[0], rows.first + rows.count));
+    if (rows.first + rows.count > dims[0])
+      refuse(fmt::format("'{}' has {} rows, not {}", name, dims[0], rows.first + rows.count));
     std::vector<T> v(static_cast<std::size_t>(rows.count) * columns);
     const hsize_t start[2] = {rows.first, 0}, size[2] = {rows.count, columns};
     Handle memory(H5Screate_simple(rank, size, nullptr), H5Sclose);
