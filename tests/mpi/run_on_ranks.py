@@ -8,8 +8,9 @@ row is the one-process run's to the effect of the pressure tolerance (u_max and 
 1e-6), and its last snapshot's parts, read with VTK's reader, hold every particle once; the run stopped at
 step 8 on 2 ranks, resumed from its checkpoint on 3 ranks to step 16 and then on one process to the end, has
 every step once in its history, a last row within 1e-6 of the one-process run's and snapshots listed in the
-parts they were written in (2, then 3, then 1), the last holding every particle once; a runaway velocity
-stops every rank with status 3 and the same message, the history written so far intact; a rank killed with
+parts they were written in (2, then 3, then 1), the last holding every particle once; two spheres stopped
+at step 10 on 2 ranks and resumed on 3 end with the one-process run's velocities (within 1e-6); a runaway
+velocity stops every rank with status 3 and the same message, the history written so far intact; a rank killed with
 SIGKILL ends the whole run within 60 s with a non-zero status, the history written so far intact.
 """
 import argparse
@@ -120,6 +121,27 @@ def main():
               f"resumed: the snapshots' parts by time {counts}, every file listed there")
         parts, ids = snapshot_ids(legs)
         check(sorted(ids) == list(range(reference["particles"])), "resumed: the last snapshot holds every id once")
+
+        # Bodies resumed at a step between regroupings (their members found again on the new parts): two
+        # spheres stopped at step 10 on 2 ranks and resumed on 3, against one process, their final velocities.
+        spheres = os.path.join(args.source, "cases/examples/two_spheres_drafting.toml")
+        small = ["--set", "numerics.resolution=4", "--set", "domain.width=3.5", "--set", "domain.height=5",
+                 "--set", "domain.depth=3", "--set", "bodies.0.center=[1.0, 2.5, 1.5]", "--set",
+                 "bodies.1.center=[2.2, 3.3, 1.5]", "--set", "numerics.end_time=2", "--set",
+                 "output.snapshot_interval=0", "--threads", "1"]
+        alone, stopped = os.path.join(tmp, "spheres_one"), os.path.join(tmp, "spheres_legs")
+        subprocess.run([args.isph, "run", spheres, "--out", alone] + small, env=env, check=True,
+                       capture_output=True, timeout=120)
+        subprocess.run(mpiexec + [args.isph, "run", spheres, "--out", stopped] + small +
+                       ["--set", "numerics.max_steps=10"], env=env, check=True, capture_output=True, timeout=120)
+        subprocess.run(three + [args.isph, "resume", stopped, "--set", "numerics.max_steps=0", "--threads", "1"],
+                       env=env, check=True, capture_output=True, timeout=120)
+        for b, (mine, theirs) in enumerate(zip(json.load(open(os.path.join(stopped, "summary.json")))["bodies"],
+                                               json.load(open(os.path.join(alone, "summary.json")))["bodies"])):
+            u, v = mine["final_velocity"], theirs["final_velocity"]
+            departure = max(abs(x - y) for x, y in zip(u, v)) / max(abs(y) for y in v)
+            check(departure < 1e-6, f"spheres resumed on 3 ranks: body {b}'s velocity {u} against {v}: "
+                  f"{departure:.1e}")
 
         # A runaway velocity: every rank stops with the same message and status 3.
         failing = os.path.join(tmp, "failing")

@@ -44,9 +44,9 @@ void MpiExchange<D>::keep_share(ParticleSet<D>& particles) {
 }
 
 template <int D>
-void MpiExchange<D>::gather_own(ParticleSet<D>& particles, bool regroup) {
+bool MpiExchange<D>::gather_own(ParticleSet<D>& particles, bool regroup) {
   drop_copies(particles);
-  if (partitions_ > 0 && !regroup) return;
+  if (partitions_ > 0 && !regroup) return false;
   ScopedTimer timer(times_.migration);
   if (partitions_ > 0) {  // each particle to the part it is in now
     partitioner_.locate(particles.position, owner_);
@@ -58,6 +58,7 @@ void MpiExchange<D>::gather_own(ParticleSet<D>& particles, bool regroup) {
     ++partitions_;
   }
   owned_ = particles.size();
+  return true;
 }
 
 template <int D>

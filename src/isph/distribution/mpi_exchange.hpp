@@ -27,7 +27,7 @@ class MpiExchange final : public RankExchange<D> {
 
   void keep_share(ParticleSet<D>& particles) override;
   void keep_read_share(const ParticleSet<D>& particles) override { owned_ = particles.size(); }
-  void gather_own(ParticleSet<D>& particles, bool regroup) override;
+  bool gather_own(ParticleSet<D>& particles, bool regroup) override;
   // The own particles are always the first owned_ (keep_share and gather_own count them; the halo only
   // appends), so cutting the set there drops the copies, or nothing where there are none.
   void drop_copies(ParticleSet<D>& particles) override { particles.resize(owned_); }

@@ -33,8 +33,9 @@ class RankExchange : public OverRanks {
   // own particles alone. The partition is checked and the particles sent only where `regroup` (every rank
   // alike; the first call always): between, a rank keeps the particles that left its part, which the halo,
   // found by distance, serves as well, and the pressure rows keep their ranks (so the AMG hierarchy can be
-  // kept, as on one process between reorderings).
-  virtual void gather_own(ParticleSet<D>& particles, bool regroup) = 0;
+  // kept, as on one process between reorderings). Returns whether the particles were sent (the first call,
+  // a resumed run's too, always sends them), after which their order is new.
+  virtual bool gather_own(ParticleSet<D>& particles, bool regroup) = 0;
   // Drops the copies (a no-op without them): `particles` holds this rank's own particles alone.
   virtual void drop_copies(ParticleSet<D>& particles) = 0;
   // Appends the copies of the particles of other ranks within `radius` of one of the own ones, every field.

@@ -170,9 +170,10 @@ template <int D>
 void Simulation<D>::distribute() {
   ScopedTimer timer(times_.neighbours);  // the halo is the part's neighbours: its time goes with theirs
   // As a reordering: the particles sent to their parts and ordered by cell every reorder_interval steps.
+  // The first step of a run, a resumed one's too, partitions whatever its step (the bodies' members and the
+  // pinned row then found again).
   const bool regroup = state_.step % model_.numerics.reorder_interval == 0;
-  ranks_->gather_own(state_.particles, regroup);
-  if (regroup) reorder_by_cell();
+  if (ranks_->gather_own(state_.particles, regroup)) reorder_by_cell();
   ranks_->build_halo(state_.particles, kernel_.support());
   size_workspace();
 }
