@@ -267,6 +267,12 @@ void sync_directory(const std::filesystem::path& dir) {
 
 // ---- reading
 
+// Rows of an array: [first, first + count), or all of them.
+struct Rows {
+  hsize_t first = 0, count = 0;
+  bool all = true;
+};
+
 class Reader {
  public:
   explicit Reader(const std::filesystem::path& path) : path_(path) {}
@@ -276,11 +282,6 @@ class Reader {
   }
   bool has(hid_t where, const char* name) const { return H5Lexists(where, name, H5P_DEFAULT) > 0; }
 
-  // Rows of an array: [first, first + count), or all of them.
-  struct Rows {
-    hsize_t first = 0, count = 0;
-    bool all = true;
-  };
   // A 1-D array (or n x columns) of a numeric type, or the given rows of it; refused unless it is there with
   // that shape (and those rows).
   template <class T>
@@ -305,7 +306,7 @@ class Reader {
     if (rows.first + rows.count > dims[0])
       refuse(fmt::format("'{}' has {} rows, not {}", name, dims[0], rows.first + rows.count));
     std::vector<T> v(static_cast<std::size_t>(rows.count) * columns);
-    const hsize_t start[2] = {rows.first, 0}, size[2] = {rows.count, columns};
+    const hsize_t start[2] = {rows.first, 0}, size[2] = {rows.count, static_cast<hsize_t>(columns)};
     Handle memory(H5Screate_simple(rank, size, nullptr), H5Sclose);
     H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, size, nullptr);
     if (!v.empty() && H5Dread(set, memory_type<T>(), memory, space, H5P_DEFAULT, v.data()) < 0)
@@ -565,7 +566,7 @@ Checkpoint<D> read_checkpoint(const std::filesystem::path& path, CheckpointShare
   const hid_t particles = r.group(file, "particles");
   const hsize_t n = r.length(particles, "position");
   if (n == 0) r.refuse("it holds no particles");
-  Reader::Rows share_rows;  // this share's: [part n / parts, (part + 1) n / parts)
+  Rows share_rows;  // this share's: [part n / parts, (part + 1) n / parts)
   if (share.parts > 1) {
     const auto bound = [&](int part) { return n * static_cast<hsize_t>(part) / static_cast<hsize_t>(share.parts); };
     share_rows = {bound(share.part), bound(share.part + 1) - bound(share.part), false};
