@@ -69,7 +69,7 @@ TEST(RunSize, ACaseBeyondTheMemoryAvailableIsRefusedWithTheEstimateAndTheKey) {
 }
 
 // On N MPI ranks a rank takes 20 MiB and 1.5 times the one-process bytes a particle over N (the measured
-// 1.37 and 1.46 of Taylor-Green at 1000^2 on 2 and 4 ranks, docs/performance.md); a case too large for
+// 1.4 and 1.47 of Taylor-Green at 1000^2 on 2 and 4 ranks, docs/performance.md); a case too large for
 // this machine names the fewest ranks (a power of two) on which a rank would fit, and a rank's need there.
 TEST(RunSize, OnRanksARankTakesItsShareAndATooLargeCaseNamesTheRanksItWouldFitOn) {
   const Model<2> c100 = case_of("paper/C100.toml", {"numerics.resolution=48", "numerics.ppe_ranks=1"});

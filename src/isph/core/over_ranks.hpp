@@ -20,15 +20,9 @@ class OverRanks {
   virtual void sum_in_rank_order(std::span<double> values) const = 0;
 };
 
-inline double sum_over_ranks(const OverRanks* ranks, double local) {
-  return ranks ? ranks->sum(local) : local;
-}
-inline double max_over_ranks(const OverRanks* ranks, double local) {
-  return ranks ? ranks->max(local) : local;
-}
-inline double min_over_ranks(const OverRanks* ranks, double local) {
-  return ranks ? ranks->min(local) : local;
-}
+inline double sum_over_ranks(const OverRanks* ranks, double local) { return ranks ? ranks->sum(local) : local; }
+inline double max_over_ranks(const OverRanks* ranks, double local) { return ranks ? ranks->max(local) : local; }
+inline double min_over_ranks(const OverRanks* ranks, double local) { return ranks ? ranks->min(local) : local; }
 
 // Partial sums of values made of doubles alone (a body's sums over its particles: doubles, Vec<D>, Mat<D>),
 // each summed over the ranks in rank order, in place.

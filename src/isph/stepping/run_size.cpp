@@ -44,8 +44,8 @@ constexpr double bytes_3d_over_2d = 3.3;
 
 // A rank of a distributed run takes more per particle it owns than one process does per particle: the
 // halo's copies, the rows' global columns and hypre's off-rank parts. Measured peaks of Taylor-Green at
-// 1000^2 (docs/performance.md): 2.01 GB on one process, 1.37 GB a rank on 2 ranks and 0.73 GB on 4, so
-// 1.37 and 1.46 times the one-process bytes over the ranks; rounded up.
+// 1000^2 (docs/performance.md): 1.91 GiB on one process, 1.32-1.34 GiB a rank on 2 ranks and 0.70 GiB on
+// 4, so 1.4 and 1.47 times the one-process bytes over the ranks; rounded up.
 constexpr double distributed_over_one = 1.5;
 
 // The rows of the pressure matrix: the points within a kernel support of reach r dx, and the diagonal.
@@ -126,11 +126,16 @@ std::optional<double> available_memory() {
   return free ? free : room;
 }
 
+namespace {
+// "0.187 GiB of memory", or "0.05 GiB of memory a rank on 4 MPI ranks".
+std::string memory_text(const RunSize& size) {
+  return fmt::format("{} of memory{}", gib(size.bytes),
+                     size.ranks > 1 ? fmt::format(" a rank on {} MPI ranks", size.ranks) : std::string());
+}
+}  // namespace
+
 std::string describe(const RunSize& size) {
-  if (size.ranks > 1)
-    return fmt::format("about {} particles and {} of memory a rank on {} MPI ranks", count_text(size.particles),
-                       gib(size.bytes), size.ranks);
-  return fmt::format("about {} particles and {} of memory", count_text(size.particles), gib(size.bytes));
+  return fmt::format("about {} particles and {}", count_text(size.particles), memory_text(size));
 }
 
 template <int D>
@@ -148,14 +153,11 @@ void check_run_size(const Model<D>& c, const RunSize& size, std::optional<double
     // The fewest ranks (a power of two) on which a rank would fit in as much memory: on machines of its own.
     int ranks = std::max(size.ranks, 1) * 2;
     while (ranks < (1 << 20) && estimate_run_size(c, ranks).bytes > limit) ranks *= 2;
-    const std::string need = size.ranks > 1 ? fmt::format("about {} of memory a rank on {} MPI ranks",
-                                                          gib(size.bytes), size.ranks)
-                                            : fmt::format("about {} of memory", gib(size.bytes));
     throw InputError(fmt::format(
-        "{}, which need {}, more than {} (check domain.width, domain.height and numerics.resolution; "
+        "{}, which need about {}, more than {} (check domain.width, domain.height and numerics.resolution; "
         "numerics.memory_limit, in GiB, sets the limit); on {} MPI ranks with as much memory each (mpirun -np "
         "{}, the ranks on machines of their own) a rank would need about {}",
-        the_case, need, against, ranks, ranks, gib(estimate_run_size(c, ranks).bytes)));
+        the_case, memory_text(size), against, ranks, ranks, gib(estimate_run_size(c, ranks).bytes)));
   }
   if (size.particles > index_limit || size.matrix_entries > index_limit)
     throw InputError(fmt::format(
