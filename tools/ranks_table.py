@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Run one case on 1, 2, 3, 4 ... MPI ranks and print how far each run is from the one-process run, beside
-what the pressure tolerance alone moves it (the one-process run solved to 1e-10 instead of the case's).
+what the solvers' tolerance alone moves it (the one-process run with the pressure, and the implicit viscous
+step where the case has one, solved to 1e-10 instead of the case's).
 
 usage: ranks_table.py CASE OUT_DIR [--ranks 1 2 3 4] [--threads 1] [--set key=value ...]
        e.g. ranks_table.py cases/paper/C100.toml results/ranks/C100 \\
@@ -76,7 +77,8 @@ def main(argv):
     parser.add_argument("--set", dest="settings", action="append", default=[])
     a = parser.parse_args(argv)
     runs = [(f"{n} rank{'s' if n > 1 else ''}", a.out / f"np{n}", n, a.settings) for n in a.ranks]
-    runs.append(("1, PPE 1e-10", a.out / "np1_tol1e-10", 1, a.settings + ["numerics.ppe_tolerance=1e-10"]))
+    runs.append(("1, solves 1e-10", a.out / "np1_tol1e-10", 1,
+                 a.settings + ["numerics.ppe_tolerance=1e-10", "numerics.viscous_tolerance=1e-10"]))
     if 1 not in a.ranks:
         runs.insert(0, ("1 rank", a.out / "np1", 1, a.settings))
     for _, out, n, settings in runs:

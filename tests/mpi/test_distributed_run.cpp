@@ -125,7 +125,8 @@ std::string text(const Departure& d) {
 template <int D>
 void expect_rank_independent(const Flow& flow) {
   const Model<D> model = model_of<D>(flow);
-  Simulation<D> one(model), finer(model_of<D>(flow, {"numerics.ppe_tolerance=1e-10"}));
+  Simulation<D> one(model),
+      finer(model_of<D>(flow, {"numerics.ppe_tolerance=1e-10", "numerics.viscous_tolerance=1e-10"}));
   Simulation<D> part(model, std::make_unique<MpiExchange<D>>(MPI_COMM_WORLD, model.domain));
   StepRecord<D> one_record, finer_record, part_record;
   for (int s = 0; s < flow.steps; ++s) {
@@ -217,13 +218,35 @@ TEST(DistributedRun, TwoSpheresIn3dInContactRange) {
                               10});
 }
 
-TEST(DistributedRun, TheImplicitViscousStepIsRefusedWithTheReason) {
-  const Model<2> model = model_of<2>({"verification/jeffery", {}, 0});
+// C300 (M = 300, the implicit viscous step with the stiff-block preconditioner) in C100's small box: the
+// viscous solve over the ranks, each rank's stiff block its own rows of the disk.
+TEST(DistributedRun, SettlingDiskWithTheImplicitViscousStep) {
+  expect_rank_independent<2>({"paper/C300",
+                              {"numerics.resolution=8", "numerics.ppe_ranks=1", "numerics.reorder_interval=5",
+                               "domain.width=4", "domain.height=6", "bodies.0.diameter=2.2",
+                               "bodies.0.center=[2.0, 3.2]"},
+                              30});
+}
+
+// The two spheres of TwoSpheresIn3dInContactRange with the implicit viscous step and the Jacobi
+// preconditioner.
+TEST(DistributedRun, TwoSpheresIn3dWithTheImplicitViscousStep) {
+  expect_rank_independent<3>({"examples/two_spheres_drafting",
+                              {"numerics.resolution=4", "numerics.reorder_interval=5", "domain.width=3.5",
+                               "domain.height=5", "domain.depth=3", "bodies.0.center=[1.0, 2.5, 1.5]",
+                               "bodies.1.center=[2.2, 3.3, 1.5]", "numerics.viscous_step=\"implicit\"",
+                               "numerics.viscous_preconditioner=\"jacobi\""},
+                              10});
+}
+
+TEST(DistributedRun, TheViscousAmgPreconditionerIsRefusedWithTheReason) {
+  const Model<2> model =
+      model_of<2>({"verification/jeffery", {"numerics.viscous_preconditioner=\"amg\""}, 0});
   try {
     Simulation<2> part(model, std::make_unique<MpiExchange<2>>(MPI_COMM_WORLD, model.domain));
-    ADD_FAILURE() << "the implicit viscous step ran on several ranks";
+    ADD_FAILURE() << "the viscous AMG preconditioner ran on several ranks";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("numerics.viscous_step"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("numerics.viscous_preconditioner"), std::string::npos) << e.what();
   }
 }
 

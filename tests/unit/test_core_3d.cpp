@@ -569,11 +569,11 @@ TEST(Viscous3d, BackwardEulerSolvesItsEquation) {
   ViscousTerm term{ViscousOperator::nested, Blending::harmonic, 0.01 * c.dx * c.dx};
   term.find_wall_band(c.cloud.nb());  // the pairwise form next to the walls, as a run has it
   for (const ViscousPreconditioner pre : {ViscousPreconditioner::jacobi, ViscousPreconditioner::stiff_block}) {
-    ImplicitViscosity<3> implicit(pre, 1e-10, 500, c.dx * c.dx, n);
+    ImplicitViscosity<3> implicit(pre, make_operator_bicgstab(1e-10, 500), c.dx * c.dx, n);
     ViscousWorkspace<3> w;
     std::vector<V> wall_term(n);
     term.apply(c.cloud.nb(), c.cloud.correction, std::vector<V>(n), c.mu, w, wall_term);
-    const ImplicitViscosity<3>::Term viscous = [&](const std::vector<V>& v, std::vector<V>& Vv) {
+    const ImplicitViscosity<3>::Term viscous = [&](std::vector<V>& v, std::vector<V>& Vv) {
       term.apply(c.cloud.nb(), c.cloud.correction, v, c.mu, w, Vv);
       for (std::size_t i = 0; i < n; ++i) Vv[i] -= wall_term[i];
     };

@@ -235,12 +235,12 @@ struct ImplicitCase {
     term.find_wall_band(cloud.nb());
     ViscousWorkspace<2> G;
     std::vector<double> scale(cloud.size(), dt);
-    const ImplicitViscosity<2>::Term V = [&](const std::vector<Vec2>& v, std::vector<Vec2>& out) {
+    const ImplicitViscosity<2>::Term V = [&](std::vector<Vec2>& v, std::vector<Vec2>& out) {
       term.apply(cloud.nb(), cloud.correction, v, mu, G, out);
     };
     std::vector<Vec2> u = b;
     const double h = smoothing_length(cloud);
-    ImplicitViscosity<2> solver(preconditioner, 1e-10, 1000, h * h, 3000);
+    ImplicitViscosity<2> solver(preconditioner, make_operator_bicgstab(1e-10, 1000), h * h, 3000);
     solver.prepare(cloud.nb(), cloud.correction, term, mu, scale);
     report = solver.solve(V, scale, b, u);
     return u;

@@ -11,6 +11,7 @@
 #include "isph/distribution/partition.hpp"
 #include "isph/model/boundary.hpp"
 #include "isph/pressure/global_rows.hpp"
+#include "isph/pressure/hypre_solver.hpp"
 #include "isph/stepping/rank_exchange.hpp"
 
 namespace isph {
@@ -41,6 +42,9 @@ class MpiExchange final : public RankExchange<D> {
   void refresh(std::vector<Mat<D>>& field) override { refresh_field(field); }
   const ExchangeTimes& times() const override { return times_; }
   std::unique_ptr<LinearSolver> pressure_solver(const Numerics& numerics) override;
+  std::unique_ptr<OperatorBiCGSTAB> operator_solver(double tolerance, int max_iterations) override {
+    return make_distributed_operator_bicgstab(comm_, tolerance, max_iterations);
+  }
   std::pair<std::size_t, std::size_t> owned_range() const override;
   std::pair<double, double> halo_copies_range() const override;
 

@@ -89,7 +89,9 @@ struct ViscousTerm {
   // Row i of the linear part of V as derivatives: visit(r, a, d) with d = dV_i / du_r^a (a vector of D
   // components), for r a real particle and a component a (0: x, 1: y, 2: z); a column may be visited more
   // than once (the entry is the sum). The nested form by the chain rule through grad u, a two-support
-  // stencil; the pairwise form (and the wall band) by its pairs.
+  // stencil; the pairwise form (and the wall band) by its pairs. On a distributed run the gradient of a
+  // halo's copy, whose row is its owner's, is not differentiated: the terms through it are left out (the
+  // stiff block, a preconditioner, is all that reads them).
   template <int D, class Visit>
   void linearised_row(const Neighbourhood<D>& nb, const Correction<D>& c, const std::vector<double>& mu,
                       std::size_t i, Visit&& visit) const;
@@ -133,6 +135,7 @@ void ViscousTerm::linearised_row(const Neighbourhood<D>& nb, const Correction<D>
   // w_i = -sum_j w_j; tau_j = mu_q (G' + G'^T) with G' = S G_q R, q the parent of j.
   // G_q^{ab} = sum_l V_l (S_l^a u_p(l)^a - u_q^a) g_ql^b, g_ql = gradW_ql a_q^-1.
   auto through_gradient = [&](std::int32_t q, Vec<D> S, Vec<D> R, Vec<D> w) {
+    if (static_cast<std::size_t>(q) >= nb.list.rows()) return;  // a copy's: its row is on its owner
     double T[D][D][D] = {};  // V_i^m += T[m][a][b] G_q^{ab}
     for (int m = 0; m < D; ++m)
       for (int k = 0; k < D; ++k) {

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "isph/pressure/linear_solver.hpp"
+#include "isph/pressure/operator_bicgstab.hpp"
 
 #ifdef ISPH_HAVE_HYPRE
 #include <mpi.h>
@@ -22,6 +23,10 @@ std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterat
 // owns it; pressure/global_rows.hpp), and b and x of its own rows. Every rank calls solve together.
 std::unique_ptr<LinearSolver> make_distributed_hypre_solver(MPI_Comm comm, const GlobalRows& rows, double tolerance,
                                                             int max_iterations, int amg_reuse, AmgSmoother smoother);
+// hypre's generic BiCGSTAB on an operator over the ranks of `comm` (operator_bicgstab.hpp): each rank gives
+// the operator's and the preconditioner's action on its own unknowns.
+std::unique_ptr<OperatorBiCGSTAB> make_distributed_operator_bicgstab(MPI_Comm comm, double tolerance,
+                                                                     int max_iterations);
 #endif
 
 }  // namespace isph

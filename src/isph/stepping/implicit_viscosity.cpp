@@ -1,6 +1,5 @@
 #include "isph/stepping/implicit_viscosity.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -13,57 +12,18 @@ namespace isph {
 
 namespace {
 
-// Unknowns interleaved: (u_0x, u_0y, (u_0z,) u_1x, ...).
+// Unknowns interleaved: (u_0x, u_0y, (u_0z,) u_1x, ...), of particles [0, n).
 template <int D>
-void to_vector(const std::vector<Vec<D>>& field, Eigen::VectorXd& v) {
-  v.resize(D * static_cast<Eigen::Index>(field.size()));
-  for_each_particle(field.size(), [&](std::size_t i) {
+void to_vector(const std::vector<Vec<D>>& field, std::size_t n, Eigen::VectorXd& v) {
+  v.resize(D * static_cast<Eigen::Index>(n));
+  for_each_particle(n, [&](std::size_t i) {
     for (int a = 0; a < D; ++a) v[D * i + a] = field[i][a];
   });
 }
 template <int D>
-Vec<D> particle_of(const Eigen::VectorXd& x, std::size_t i) {
+Vec<D> particle_of(const double* x, std::size_t i) {
   return make_vec<D>([&](int a) { return x[D * i + a]; });
 }
-
-// The operator I - s V as Eigen's BiCGSTAB sees it: cols() and a product with a vector.
-template <int D>
-struct BackwardEulerOperator {
-  const typename ImplicitViscosity<D>::Term& V;
-  const std::vector<double>& scale;
-  std::vector<Vec<D>>& in;
-  std::vector<Vec<D>>& out;
-
-  Eigen::Index cols() const { return D * static_cast<Eigen::Index>(scale.size()); }
-  Eigen::VectorXd operator*(const Eigen::VectorXd& x) const {
-    for_each_particle(scale.size(), [&](std::size_t i) { in[i] = particle_of<D>(x, i); });
-    V(in, out);
-    Eigen::VectorXd y(x.size());
-    for_each_particle(scale.size(), [&](std::size_t i) {
-      for (int a = 0; a < D; ++a) y[D * i + a] = x[D * i + a] - scale[i] * out[i][a];
-    });
-    return y;
-  }
-};
-
-// Jacobi: the inverse of 1 + s_i d_i, the diagonal of I - s V_pairwise, with the stiff block solved
-// exactly where there is one; or AMG: one V-cycle on I - s V_pairwise.
-template <int D>
-struct Preconditioner {
-  const Eigen::VectorXd* inverse_diagonal;  // jacobi, stiff-block
-  const StiffBlock<D>* stiff;               // stiff-block
-  AmgPreconditioner* amg;                   // amg
-  Eigen::VectorXd solve(const Eigen::VectorXd& r) const {
-    Eigen::VectorXd z(r.size());
-    if (amg) {
-      amg->apply(r.data(), z.data());
-      return z;
-    }
-    z = inverse_diagonal->cwiseProduct(r);
-    if (stiff) stiff->solve(r, z);
-    return z;
-  }
-};
 
 }  // namespace
 
@@ -163,6 +123,8 @@ void StiffBlock<D>::assemble(const Neighbourhood<D>& nb, const Correction<D>& c,
     const auto r0 = static_cast<int>(D * row);
     for (int m = 0; m < D; ++m) triplets_.emplace_back(r0 + m, r0 + m, 1.0);
     term.linearised_row(nb, c, mu, i, [&](std::int32_t r, int a, Vec<D> d) {
+      // A column of a halo's copy (a distributed run) is another rank's unknown: outside this block.
+      if (static_cast<std::size_t>(r) >= n) return;
       const std::int32_t col = local_[static_cast<std::size_t>(r)];
       if (col < 0) return;
       for (int m = 0; m < D; ++m) triplets_.emplace_back(r0 + m, D * col + a, -scale[i] * d[m]);
@@ -177,7 +139,7 @@ void StiffBlock<D>::assemble(const Neighbourhood<D>& nb, const Correction<D>& c,
 }
 
 template <int D>
-void StiffBlock<D>::solve(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
+void StiffBlock<D>::solve(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen::Ref<Eigen::VectorXd> z) const {
   const auto size = static_cast<Eigen::Index>(D * members_.size());
   r_s_.resize(size);
   for (std::size_t k = 0; k < members_.size(); ++k)
@@ -190,14 +152,14 @@ void StiffBlock<D>::solve(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
 template <int D>
 void ImplicitViscosity<D>::prepare(const Neighbourhood<D>& nb, const Correction<D>& c, const ViscousTerm& term,
                                    const std::vector<double>& mu, const std::vector<double>& scale) {
-  const std::size_t n = scale.size();
+  rows_ = nb.list.rows();
   if (preconditioner_ == ViscousPreconditioner::amg) {
     pairwise_.assemble(nb, c, term, mu, scale);
     amg_.build(pairwise_.A);
     return;
   }
-  inverse_diagonal_.resize(D * static_cast<Eigen::Index>(n));
-  for_each_particle(n, [&](std::size_t i) {
+  inverse_diagonal_.resize(D * static_cast<Eigen::Index>(rows_));
+  for_each_particle(rows_, [&](std::size_t i) {
     const double d = term.diagonal(nb, c, mu, i);
     for (int m = 0; m < D; ++m) inverse_diagonal_[D * i + m] = 1.0 / (1.0 + scale[i] * std::max(d, 0.0));
   });
@@ -208,21 +170,36 @@ void ImplicitViscosity<D>::prepare(const Neighbourhood<D>& nb, const Correction<
 template <int D>
 ViscousSolveReport ImplicitViscosity<D>::solve(const Term& V, const std::vector<double>& scale,
                                                const std::vector<Vec<D>>& b, std::vector<Vec<D>>& u) {
-  const std::size_t n = scale.size();
-  in_.resize(n);
-  out_.resize(n);
-  to_vector(b, b_);
-  to_vector(u, x_);
-  const BackwardEulerOperator<D> A{V, scale, in_, out_};
-  const bool amg = preconditioner_ == ViscousPreconditioner::amg;
+  const std::size_t n = rows_;
+  in_.resize(u.size());  // the rows' entries and the copies' that V refreshes
+  out_.resize(u.size());
+  to_vector(b, n, b_);
+  to_vector(u, n, x_);
+  // I - s V, from the rows' unknowns to their products.
+  const OperatorBiCGSTAB::Apply A = [&](const double* x, double* y) {
+    for_each_particle(n, [&](std::size_t i) { in_[i] = particle_of<D>(x, i); });
+    V(in_, out_);
+    for_each_particle(n, [&](std::size_t i) {
+      for (int a = 0; a < D; ++a) y[D * i + a] = x[D * i + a] - scale[i] * out_[i][a];
+    });
+  };
+  // Jacobi: the inverse of 1 + s_i d_i, the diagonal of I - s V_pairwise, with the stiff block solved
+  // exactly where there is one; or AMG: one V-cycle on I - s V_pairwise.
   const bool stiff = preconditioner_ == ViscousPreconditioner::stiff_block && stiff_.usable();
-  const Preconditioner<D> M{&inverse_diagonal_, stiff ? &stiff_ : nullptr, amg ? &amg_ : nullptr};
-  Eigen::Index iterations = max_iterations_;
-  double residual = tolerance_;
-  // Eigen's BiCGSTAB, the algorithm of Eigen::BiCGSTAB, called on an operator that is not a matrix.
-  const bool ok = Eigen::internal::bicgstab(A, b_, x_, M, iterations, residual);
-  for_each_particle(n, [&](std::size_t i) { u[i] = particle_of<D>(x_, i); });
-  return {ok && residual <= tolerance_, static_cast<int>(iterations), residual};
+  const auto size = static_cast<Eigen::Index>(D * n);
+  const OperatorBiCGSTAB::Apply M = [&](const double* r, double* z) {
+    if (preconditioner_ == ViscousPreconditioner::amg) {
+      amg_.apply(r, z);
+      return;
+    }
+    Eigen::Map<Eigen::VectorXd> zv(z, size);
+    const Eigen::Map<const Eigen::VectorXd> rv(r, size);
+    zv = inverse_diagonal_.cwiseProduct(rv);
+    if (stiff) stiff_.solve(rv, zv);
+  };
+  const SolveReport report = krylov_->solve(A, M, b_, x_);
+  for_each_particle(n, [&](std::size_t i) { u[i] = particle_of<D>(x_.data(), i); });
+  return {report.converged, report.iterations, report.residual};
 }
 
 template struct PairwiseStepMatrix<2>;

@@ -1,7 +1,8 @@
 #pragma once
 // Backward Euler of the viscous term (notes §10): (I - s V) u* = u^n + dt f, with s_i = dt / (rho_i Re) and V
 // the case's viscous term (nested or pairwise), which is linear in u (a wall image carries S u). V is never
-// assembled: BiCGSTAB applies it, two or four particle sweeps per product. Its preconditioner is either the
+// assembled: BiCGSTAB applies it, two or four particle sweeps per product (on a distributed run the unknowns
+// are the rank's own particles' and V reads its copies' from their owners; pressure/operator_bicgstab.hpp). Its preconditioner is either the
 // diagonal of I - s V_pairwise (jacobi) or one BoomerAMG V-cycle on I - s V_pairwise assembled with the
 // case's viscosities (amg; docs/decisions.md). Stable at any step for a dissipative V, so the viscous limit
 // no longer sets the step.
@@ -17,6 +18,7 @@
 #include "isph/operators/viscous.hpp"
 #include "isph/pressure/amg_preconditioner.hpp"
 #include "isph/pressure/csr_matrix.hpp"
+#include "isph/pressure/operator_bicgstab.hpp"
 
 namespace isph {
 
@@ -59,7 +61,7 @@ class StiffBlock {
   // Whether it holds rows and its factorisation succeeded.
   bool usable() const { return !members_.empty() && factorised_; }
   // z_S = A_SS^{-1} r_S on the stiff unknowns; the others of z are left as they are.
-  void solve(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
+  void solve(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen::Ref<Eigen::VectorXd> z) const;
   // The particles of the block in its order; its unknowns are D k, ..., D k + D - 1 for the k-th.
   const std::vector<std::int32_t>& members() const { return members_; }
   const Eigen::SparseMatrix<double>& matrix() const { return A_; }
@@ -77,31 +79,32 @@ class StiffBlock {
 template <int D>
 class ImplicitViscosity {
  public:
-  // div_tau = V(u) at every real particle.
-  using Term = std::function<void(const std::vector<Vec<D>>& u, std::vector<Vec<D>>& div_tau)>;
+  // div_tau = V(u) at every row of the neighbourhood. u holds the rows' values; on a distributed run V first
+  // refreshes the entries of the halo's copies that follow them.
+  using Term = std::function<void(std::vector<Vec<D>>& u, std::vector<Vec<D>>& div_tau)>;
 
-  // stiff_threshold: s mu at and above which a row is stiff (stiff-block), h^2 in a run; max_block: the
-  // most rows the stiff block takes.
-  ImplicitViscosity(ViscousPreconditioner preconditioner, double tolerance, int max_iterations,
+  // krylov: BiCGSTAB on this process or over the ranks, with the case's tolerance; stiff_threshold: s mu at
+  // and above which a row is stiff (stiff-block), h^2 in a run; max_block: the most rows the stiff block
+  // takes (on each rank of a distributed run, whose block holds its own rows alone: block Jacobi over them).
+  ImplicitViscosity(ViscousPreconditioner preconditioner, std::unique_ptr<OperatorBiCGSTAB> krylov,
                     double stiff_threshold, std::size_t max_block)
       : preconditioner_(preconditioner),
-        tolerance_(tolerance),
-        max_iterations_(max_iterations),
+        krylov_(std::move(krylov)),
         stiff_threshold_(stiff_threshold),
         max_block_(max_block) {}
 
   // This step's preconditioner for the scales s_i (0 in a Dirichlet row), from the pairwise form with the
-  // term's blending and eta.
+  // term's blending and eta; the unknowns are the neighbourhood's rows.
   void prepare(const Neighbourhood<D>& nb, const Correction<D>& c, const ViscousTerm& term,
                const std::vector<double>& mu, const std::vector<double>& scale);
-  // u: in, the starting guess; out, u*.
+  // u: in, the starting guess; out, u* (at the rows: a distributed run's copies are left as they were).
   ViscousSolveReport solve(const Term& V, const std::vector<double>& scale, const std::vector<Vec<D>>& b,
                            std::vector<Vec<D>>& u);
 
  private:
   ViscousPreconditioner preconditioner_;
-  double tolerance_;
-  int max_iterations_;
+  std::unique_ptr<OperatorBiCGSTAB> krylov_;
+  std::size_t rows_ = 0;  // the unknowns' particles, [0, rows_)
   double stiff_threshold_;
   std::size_t max_block_;
   std::vector<Vec<D>> in_, out_;  // V's argument and value, reused between products

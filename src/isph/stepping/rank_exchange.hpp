@@ -16,6 +16,7 @@
 #include "isph/output/records.hpp"
 #include "isph/particles/particle_set.hpp"
 #include "isph/pressure/linear_solver.hpp"
+#include "isph/pressure/operator_bicgstab.hpp"
 
 namespace isph {
 
@@ -52,6 +53,9 @@ class RankExchange : public OverRanks {
   // The pressure solve over every rank's rows: the matrix a rank gives it has the rows of its own particles
   // and their columns in its local numbering (own particles and copies), as PressureSystem assembles them.
   virtual std::unique_ptr<LinearSolver> pressure_solver(const Numerics& numerics) = 0;
+  // BiCGSTAB over every rank's unknowns on an operator (the implicit viscous step's): a rank gives the
+  // operator's action on its own particles' unknowns.
+  virtual std::unique_ptr<OperatorBiCGSTAB> operator_solver(double tolerance, int max_iterations) = 0;
   // What the exchanges cost this rank so far (output/records.hpp).
   virtual const ExchangeTimes& times() const = 0;
   // The smallest and largest count of own particles over the ranks.

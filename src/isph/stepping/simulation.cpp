@@ -77,9 +77,12 @@ Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed, std::
       colour_kernel_(model_.numerics.colour_kernel, model_.h()),
       viscous_{model_.numerics.viscous_operator, model_.numerics.viscosity_blending, laplacian_eta2(),
                model_.numerics.viscous_wall_band},
-      implicit_viscosity_(model_.numerics.viscous_preconditioner, model_.numerics.viscous_tolerance,
-                          model_.numerics.viscous_max_iterations, model_.h() * model_.h(),
-                          static_cast<std::size_t>(model_.numerics.viscous_block_size)),
+      implicit_viscosity_(model_.numerics.viscous_preconditioner,
+                          ranks_ ? ranks_->operator_solver(model_.numerics.viscous_tolerance,
+                                                           model_.numerics.viscous_max_iterations)
+                                 : make_operator_bicgstab(model_.numerics.viscous_tolerance,
+                                                          model_.numerics.viscous_max_iterations),
+                          model_.h() * model_.h(), static_cast<std::size_t>(model_.numerics.viscous_block_size)),
       bodies_(model_) {
   if (colour_kernel_.support() > kernel_.support() + 1e-12)
     throw InputError("numerics.colour_kernel: its support must not exceed that of numerics.kernel");
@@ -160,7 +163,8 @@ void Simulation<D>::refuse_what_is_not_distributed() const {
   auto refuse = [](std::string_view what) {
     throw InputError(fmt::format("{}: not yet on several MPI ranks; run this case without mpirun", what));
   };
-  if (num.viscous_step == ViscousStep::backward_euler) refuse("numerics.viscous_step = \"implicit\"");
+  if (num.viscous_step == ViscousStep::backward_euler && num.viscous_preconditioner == ViscousPreconditioner::amg)
+    refuse("numerics.viscous_preconditioner = \"amg\" (choose \"stiff-block\" or \"jacobi\")");
   if (num.ppe_ranks > 1)
     throw InputError("numerics.ppe_ranks: under mpirun -np N the pressure is solved on the run's own N ranks; "
                      "remove numerics.ppe_ranks");
@@ -305,7 +309,8 @@ ViscousSolveReport Simulation<D>::predict(double dt) {
       viscous_.apply(nb, correction_, u_new_, mu, viscous_workspace_, wall_term_);
       for_each_particle(n, [&](std::size_t i) { predictor_rhs_[i] += viscous_scale_[i] * wall_term_[i]; });
     }
-    const typename ImplicitViscosity<D>::Term V = [&](const std::vector<Vec<D>>& v, std::vector<Vec<D>>& Vv) {
+    const typename ImplicitViscosity<D>::Term V = [&](std::vector<Vec<D>>& v, std::vector<Vec<D>>& Vv) {
+      if (ranks_) ranks_->refresh(v);  // the copies' entries of the argument from their owners
       viscous_.apply(nb, correction_, v, mu, viscous_workspace_, Vv);
       if (points_.affine) for_each_particle(n, [&](std::size_t i) { Vv[i] -= wall_term_[i]; });
     };
@@ -315,12 +320,14 @@ ViscousSolveReport Simulation<D>::predict(double dt) {
     // div tau at u* for the body loads. The solved equation gives it, to the solve's tolerance, where s > 0:
     // div tau = (u* - u^n - dt f) / s (the wall term included); a held body's rows (s = 0), and the
     // pressure in the right-hand side, need the operator.
-    if (bodies_.any_held() || increment)
+    if (bodies_.any_held() || increment) {
+      if (ranks_) ranks_->refresh(u_star_);  // the copies' u*, which the operator reads
       viscous_.apply(nb, correction_, u_star_, mu, viscous_workspace_, div_tau);
-    else
+    } else {
       for_each_particle(n, [&](std::size_t i) {
         div_tau[i] = (1.0 / viscous_scale_[i]) * (u_star_[i] - u[i] - dt * body_force(i));
       });
+    }
   }
   // The viscous load on each body: sum m_j div(tau)_j / (rho_j Re) over its particles.
   const auto viscous_acceleration = [&](std::int32_t j) { return (1.0 / (rho[j] * re)) * div_tau[j]; };
