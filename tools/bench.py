@@ -2,8 +2,8 @@
 """Benchmarks of isph, written to results/bench/.
 
   phases.json   Google Benchmark output of build/isph_bench (each phase at d/dx = 9, 18, 36, 72)
-  scaling.csv   time per step and peak memory per particle of short runs at those resolutions, with the
-                pressure solved on one process and on two ranks (numerics.ppe_ranks = 1, 2)
+  scaling.csv   time per step and peak memory per particle of short runs at those resolutions, on one
+                process (two threads) and on two MPI ranks (one thread each)
   ranks.csv     hypre's own solve of the PPE on one and on two MPI ranks (build/isph_two_rank_solve)
   run.json      the whole-run benchmark: C100 at d/dx = 18 from t = 0 to 40 (its summary.json)
   bodies.json   Google Benchmark output of build/isph_bench_bodies: the body phases at 1-1,000 bodies in a
@@ -109,56 +109,29 @@ def bodies_table(results):
     return lines[:-1]
 
 
-def peak_of(pids):
-    """The peak resident memory (VmHWM, KiB) of each of these processes that is still running."""
-    peaks = {}
-    for pid in pids:
-        try:
-            for line in open(f"/proc/{pid}/status"):
-                if line.startswith("VmHWM:"):
-                    peaks[pid] = int(line.split()[1])
-        except OSError:
-            pass
-    return peaks
-
-
-def helper_pids():
-    """The pressure helper ranks now running (children of MPI's daemon, not of the run)."""
-    pids = []
-    for entry in pathlib.Path("/proc").iterdir():
-        try:
-            if entry.name.isdigit() and (entry / "comm").read_text().strip() == "isph_pressure_w":
-                pids.append(int(entry.name))
-        except OSError:
-            pass
-    return pids
-
-
 def short_run(resolution, steps, ranks, out):
-    """Time per step (phase times, set-up excluded) and peak memory of a short C100 run: the run's own peak
-    (from wait4) plus, with helper ranks, theirs (their VmHWM, read every 0.2 s until they end)."""
+    """Time per step (phase times, set-up excluded) and peak memory of a short C100 run: on one process with
+    both threads (ranks = 1), or on that many MPI ranks of one thread each. The peak is a process's (wait4
+    reports the largest peak resident memory of the run and of the ranks it waited for), per particle of that
+    process's share."""
     directory = out / f"scaling_r{resolution}_ranks{ranks}"
     cmd = [str(ISPH), "run", str(ROOT / "cases/paper/C100.toml"), "--out", str(directory),
            "--set", f"numerics.resolution={resolution}", "--set", f"numerics.max_steps={steps}",
-           "--set", f"numerics.ppe_ranks={ranks}",
            "--set", "output.snapshot_interval=0", "--set", "output.plots=false"]
-    child = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    helper_peaks = {}
-    while True:
-        pid, status, usage = os.wait4(child.pid, os.WNOHANG)  # the run's own peak resident memory
-        if pid == child.pid:
-            break
-        helper_peaks.update(peak_of(helper_pids()))
-        time.sleep(0.2)
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    if ranks > 1:
+        cmd = ["mpiexec", "--oversubscribe", "-np", str(ranks)] + cmd + ["--threads", "1"]
+    child = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    _, status, usage = os.wait4(child.pid, 0)
     child.returncode = os.waitstatus_to_exitcode(status)
     if child.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} exited with {child.returncode}")
     summary = json.loads((directory / "summary.json").read_text())
-    peak_kib = usage.ru_maxrss + sum(helper_peaks.values())
     phases = summary["phase_seconds"]
     step_seconds = sum(phases[k] for k in ("neighbours", "operators", "assembly", "solve")) / summary["steps"]
+    share = summary["particles"] / ranks
     return {"resolution": resolution, "ranks": ranks, "particles": summary["particles"], "steps": summary["steps"],
-            "seconds_per_step": step_seconds, "peak_bytes_per_particle": 1024.0 * peak_kib / summary["particles"]}
+            "seconds_per_step": step_seconds, "peak_bytes_per_particle": 1024.0 * usage.ru_maxrss / share}
 
 
 def two_rank_solve(resolutions, directory):
@@ -258,21 +231,21 @@ def main(argv):
     by_ranks = {ranks: [short_run(r, sizes.scaling_steps, ranks, out) for r in sizes.scaling_resolutions]
                 for ranks in (1, 2)}
     with open(out / "scaling.csv", "w") as f:
-        f.write("ppe_ranks,resolution,particles,seconds_per_step,peak_bytes_per_particle\n")
+        f.write("ranks,resolution,particles,seconds_per_step,peak_bytes_per_particle\n")
         for rows in by_ranks.values():
             for r in rows:
                 f.write(f"{r['ranks']},{r['resolution']},{r['particles']},{r['seconds_per_step']:.5f},"
                         f"{r['peak_bytes_per_particle']:.0f}\n")
     lines += ["", f"## Scaling (C100 box, {sizes.scaling_steps} steps from rest; time per step excludes set-up and output; peak memory"
-              " of the run plus its helper ranks)", "",
-              "| ppe_ranks | d/dx | particles | s per step | particle-steps/s | peak bytes/particle |",
+              " of a process, per particle of its share)", "",
+              "| MPI ranks | d/dx | particles | s per step | particle-steps/s | peak bytes/particle |",
               "|---|---|---|---|---|---|"]
     for rows in by_ranks.values():
         for r in rows:
             lines.append(f"| {r['ranks']} | {r['resolution']} | {r['particles']} | {r['seconds_per_step']:.4f} | "
                          f"{r['particles'] / r['seconds_per_step']:.3g} | {r['peak_bytes_per_particle']:.0f} |")
     if len(sizes.scaling_resolutions) > 1:
-        lines += [""] + [f"Fitted exponent of time per step against N, ppe_ranks = {k}: {fit_exponent(rows):.3f}"
+        lines += [""] + [f"Fitted exponent of time per step against N, {k} rank(s): {fit_exponent(rows):.3f}"
                          for k, rows in by_ranks.items()]
 
     lines += [""] + cube_table(scaling_3d(sizes))

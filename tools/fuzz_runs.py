@@ -132,7 +132,7 @@ def run(command, seconds, memory_mb):
         return process.returncode, err
     except subprocess.TimeoutExpired:
         try:
-            os.killpg(process.pid, signal.SIGKILL)  # the whole group: a run may have started helper ranks
+            os.killpg(process.pid, signal.SIGKILL)  # the whole group: a run and whatever it started
         except ProcessLookupError:
             pass
         _, err = process.communicate()

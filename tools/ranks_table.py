@@ -5,7 +5,7 @@ step where the case has one, solved to 1e-10 instead of the case's).
 
 usage: ranks_table.py CASE OUT_DIR [--ranks 1 2 3 4] [--threads 1] [--set key=value ...]
        e.g. ranks_table.py cases/paper/C100.toml results/ranks/C100 \\
-                --set numerics.resolution=8 --set numerics.ppe_ranks=1
+                --set numerics.resolution=8
 
 Each run writes OUT_DIR/np<N> (OUT_DIR/np1_tol1e-10 for the finer solve); a run whose summary.json is
 there already is not run again. Columns: the crossing of output.crossing_height (2D: t and u_y, Table 2's

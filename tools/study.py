@@ -67,8 +67,7 @@ def run_one(case, run_dir, overrides, force, threads):
         return run_dir, f"kept ({status(run_dir)})"
     cmd = [str(ISPH), "run", str(ROOT / "cases" / "paper" / f"{case}.toml"), "--out", str(run_dir),
            "--threads", str(threads), "--set", "output.snapshot_interval=0", "--set", "output.crossing_height=6",
-           "--set", "output.plots=false",
-           "--set", "numerics.ppe_ranks=1"]  # two one-thread runs side by side: no helper ranks
+           "--set", "output.plots=false"]
     for o in overrides:
         cmd += ["--set", o]
     start = time.time()

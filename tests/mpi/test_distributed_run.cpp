@@ -201,7 +201,7 @@ TEST(DistributedRun, BeltramiIn3dTriplyPeriodic) {
 // the parts of 2 and 3 ranks (cut along y near 3, or near 2 and 4) cut through it as it settles from rest.
 TEST(DistributedRun, SettlingDiskIn2dAcrossTheParts) {
   expect_rank_independent<2>({"paper/C100",
-                              {"numerics.resolution=8", "numerics.ppe_ranks=1", "numerics.reorder_interval=5",
+                              {"numerics.resolution=8", "numerics.reorder_interval=5",
                                "domain.width=4", "domain.height=6", "bodies.0.diameter=2.2",
                                "bodies.0.center=[2.0, 3.2]"},
                               30});
@@ -222,7 +222,7 @@ TEST(DistributedRun, TwoSpheresIn3dInContactRange) {
 // viscous solve over the ranks, each rank's stiff block its own rows of the disk.
 TEST(DistributedRun, SettlingDiskWithTheImplicitViscousStep) {
   expect_rank_independent<2>({"paper/C300",
-                              {"numerics.resolution=8", "numerics.ppe_ranks=1", "numerics.reorder_interval=5",
+                              {"numerics.resolution=8", "numerics.reorder_interval=5",
                                "domain.width=4", "domain.height=6", "bodies.0.diameter=2.2",
                                "bodies.0.center=[2.0, 3.2]"},
                               30});

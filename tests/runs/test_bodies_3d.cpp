@@ -30,7 +30,7 @@ std::string box_case(const std::string& body_keys, const std::string& shape = "s
          "\"\ncenter = [1.0, 1.5, 1.0]\n" + body_keys;
 }
 Model<3> box_with(const std::string& body_keys, const std::string& shape = "sphere") {
-  return read_case_string<3>(box_case(body_keys, shape), {"numerics.ppe_ranks=1"}, "box");
+  return read_case_string<3>(box_case(body_keys, shape), {}, "box");
 }
 
 double quaternion_norm(const Quaternion& q) { return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z); }

@@ -17,7 +17,7 @@ namespace {
 
 // A 4 x 4 closed box at d/dx = 8 with the keys of one body given, gravity along -y, no output.
 Model<2> box_with(const std::string& body_keys, const std::vector<std::string>& sets = {}) {
-  std::vector<std::string> all = {"numerics.ppe_solver=bicgstab-ilut", "numerics.ppe_ranks=1"};
+  std::vector<std::string> all = {"numerics.ppe_solver=bicgstab-ilut"};
   all.insert(all.end(), sets.begin(), sets.end());
   return read_case_string(
       "[domain]\nwidth = 4.0\nheight = 4.0\n[fluid]\nreynolds = 20.0\n[numerics]\n"

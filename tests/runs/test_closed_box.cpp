@@ -26,7 +26,7 @@ TEST(ClosedBox, StillWallsAreBitIdenticalToThePaperCode) {
   const fs::path out = scratch / "out";
   std::vector<std::string> args = quiet_run_args(
       source_dir() / "cases/paper/C100.toml", out,
-      {"numerics.resolution=8", "numerics.ppe_ranks=1", "numerics.end_time=2", "output.snapshot_interval=2",
+      {"numerics.resolution=8", "numerics.end_time=2", "output.snapshot_interval=2",
        "numerics.viscous_wall_band=nested", "numerics.ppe_smoother=symmetric-gauss-seidel"},      /*snapshots=*/true);
   args.insert(args.end(), {"--threads", "1"});
   const RunResult r = run_isph(args, scratch.path());

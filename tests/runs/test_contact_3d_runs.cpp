@@ -22,7 +22,7 @@ TEST(Contact3dRuns, ASphereDroppedOnTheFloorComesToRestAtTheRepulsionsGap) {
       "[fluid]\nreynolds = 20.0\n[numerics]\nresolution = 6\nlayout = \"lattice\"\nend_time = 100\n"
       "[output]\nsnapshot_interval = 0\nplots = false\n[[bodies]]\nshape = \"sphere\"\n"
       "center = [1.0, 0.8, 1.0]\ndensity_ratio = 1.5\n";
-  const Model<3> model = read_case_string<3>(text, {"numerics.ppe_ranks=1"}, "drop");
+  const Model<3> model = read_case_string<3>(text, {}, "drop");
   Simulation<3> sim(model);
   const double dx = model.dx(), rho = model.contact.range * dx;
   double smallest = 1e9;

@@ -21,7 +21,7 @@ constexpr double kDx = 1.0 / 8.0;
 // settings (key=value).
 Model<2> box_with(const std::string& bodies, const std::string& contact_model, double width = 3.0,
                std::vector<std::string> extra = {}) {
-  extra.insert(extra.end(), {"numerics.ppe_solver=bicgstab-ilut", "numerics.ppe_ranks=1"});
+  extra.insert(extra.end(), {"numerics.ppe_solver=bicgstab-ilut"});
   return read_case_string(
       "[domain]\nwidth = " + std::to_string(width) +
           "\nheight = 4.0\n[fluid]\nreynolds = 20.0\n[numerics]\nresolution = 8\n"

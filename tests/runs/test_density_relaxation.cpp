@@ -22,7 +22,7 @@ double psi_min_after(double alpha, int steps) {
       "bottom = \"periodic\"\ntop = \"periodic\"\n[forcing]\ngravity = [0.0, 0.0]\n[fluid]\nreynolds = 10.0\n"
       "[numerics]\nresolution = 16\nlayout = \"lattice\"\nshifting = 0.0\ndt_max = 0.01\nend_time = 10\n"
       "[output]\nsnapshot_interval = 0\nplots = false\n",
-      {"numerics.ppe_solver=bicgstab-ilut", "numerics.ppe_ranks=1",
+      {"numerics.ppe_solver=bicgstab-ilut",
        "numerics.density_relaxation=" + std::to_string(alpha)},
       "void"));
   // Push the particles within R of the centre outward, r -> R sqrt(r / R): a void of about a third of psi.

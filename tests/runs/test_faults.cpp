@@ -1,6 +1,6 @@
-// Faults from outside the solver (issue 12, "Runs you can stop, resume and trust"): a helper rank of the
-// pressure solve that dies (the watchdog), an output directory that cannot be written, a file-size limit
-// reached mid-run (as a full disk), and a case too large for the machine. Each ends with status 2 or 3 and
+// Faults from outside the solver (issue 12, "Runs you can stop, resume and trust"): an output directory that
+// cannot be written, a file-size limit reached mid-run (as a full disk), and a case too large for the
+// machine (a rank of a distributed run that dies: tests/mpi/run_on_ranks.py). Each ends with status 2 or 3 and
 // one "isph:" line that says what happened, and leaves what was written before it readable.
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
-#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -112,31 +111,6 @@ class Started {
   int status_ = -1;
 };
 
-// The helper ranks of the run whose rank 0 is `rank0`: their command line is
-// ".../isph_pressure_worker <process id of rank 0>".
-std::vector<pid_t> helper_ranks_of(pid_t rank0) {
-  std::vector<pid_t> helpers;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    const std::vector<std::string> words = split(read_file(entry.path() / "cmdline"), '\0');
-    const std::string worker = "isph_pressure_worker";
-    if (words.size() >= 2 && words[0].size() >= worker.size() &&
-        words[0].compare(words[0].size() - worker.size(), worker.size(), worker) == 0 &&
-        words[1] == std::to_string(rank0))
-      helpers.push_back(static_cast<pid_t>(std::stol(name)));
-  }
-  return helpers;
-}
-
-// The state letter of a process (R running, S sleeping, ...), '?' where it is gone.
-char process_state(pid_t pid) {
-  const std::string stat = read_file("/proc/" + std::to_string(pid) + "/stat");
-  const auto close = stat.rfind(')');
-  return close == std::string::npos || close + 2 >= stat.size() ? '?' : stat[close + 2];
-}
-
 std::size_t history_rows(const fs::path& file) {
   const std::string text = read_file(file);
   const auto lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
@@ -153,106 +127,6 @@ void expect_history_readable(const fs::path& file) {
   const Csv history = read_csv(file);
   EXPECT_EQ(history.header.front(), "step") << file;
   EXPECT_TRUE(history_rows_finite(history)) << file;
-}
-
-// --- a helper rank of the pressure solve that dies: status 3 within a bound --------------------------
-
-class HelperRankFaults : public ::testing::Test {
- protected:
-  void SetUp() override {
-#ifndef ISPH_HAVE_HYPRE
-    GTEST_SKIP() << "isph is built without hypre: no helper ranks";
-#endif
-  }
-
-  // Open MPI starts no more ranks than there are cores unless told (a CI machine may have two).
-  static constexpr const char* oversubscribe = "OMPI_MCA_rmaps_base_oversubscribe=1";
-
-  // A C100 run with its pressure solve on `ranks` ranks, once it has recorded a few steps.
-  std::unique_ptr<Started> start_mid_run(const std::string& ranks, const std::string& resolution) {
-    auto run = std::make_unique<Started>(
-        quiet_run_args(
-            c100(), out_,
-            {"numerics.resolution=" + resolution, "numerics.ppe_ranks=" + ranks, "numerics.max_steps=5000"}),
-        scratch_.path(), RLIM_INFINITY, std::vector<std::string>{oversubscribe});
-    const auto start = Clock::now();
-    while (run->running() && history_rows(out_ / "history.csv") < 3 && seconds_since(start) < 300.0)
-      std::this_thread::sleep_for(50ms);
-    return run;
-  }
-
-  // Kills the first helper once it is in state `state` (within a minute); its pid, or 0.
-  static pid_t kill_helper_when(Started& run, char state) {
-    const std::vector<pid_t> helpers = helper_ranks_of(run.pid());
-    if (helpers.empty()) return 0;
-    const auto start = Clock::now();
-    while (seconds_since(start) < 60.0 && run.running()) {
-      if (process_state(helpers[0]) == state) {
-        kill(helpers[0], SIGKILL);
-        return helpers[0];
-      }
-      std::this_thread::sleep_for(200us);
-    }
-    return 0;
-  }
-
-  TempDir scratch_{"helper"};
-  fs::path out_ = scratch_ / "out";
-};
-
-// The issue's test: "the helper-rank watchdog fires". A helper runs only while it serves a command of rank 0
-// (between solves it sleeps in a read of its pipe), so one killed while running dies inside a solve, where
-// rank 0 waits on it in MPI for ever; the watchdog ends the run with status 3 within its 2 s grace, naming
-// the rank and its process, and ends the other helper. history.csv keeps the steps before, every row whole.
-TEST_F(HelperRankFaults, TheWatchdogEndsARunWhoseHelperDiesInsideASolve) {
-  auto run = start_mid_run("3", "24");
-  ASSERT_TRUE(run->running()) << run->wait(0s);
-  const std::vector<pid_t> helpers = helper_ranks_of(run->pid());
-  ASSERT_EQ(helpers.size(), 2u) << "numerics.ppe_ranks = 3 should run two helpers";
-  const pid_t killed = kill_helper_when(*run, 'R');
-  ASSERT_NE(killed, 0) << "no helper was seen inside a solve";
-  const auto killed_at = Clock::now();
-  const RunResult r = run->wait(120s);
-  const double after = seconds_since(killed_at);
-  std::printf("the run ended %.2f s after its helper (process %d) was killed\n", after, killed);
-  RecordProperty("seconds_after_kill", std::to_string(after));
-
-  EXPECT_EQ(r.exit_code, 3) << r;
-  EXPECT_LT(after, 15.0) << "the watchdog's bound is its 2 s grace (and a 1 s tick)\n" << r;
-  const auto lines = r.isph_lines();
-  ASSERT_EQ(lines.size(), 1u) << r;
-  std::printf("%s\n", lines[0].c_str());
-  EXPECT_TRUE(std::regex_search(
-      lines[0], std::regex("^isph: run failed: the helper rank [12] of the pressure solve \\(process " +
-                           std::to_string(killed) + "\\) ended during a solve; the watchdog ends the run")))
-      << r;
-  for (const pid_t h : helpers) {  // gone, or a zombie that its parent (Open MPI's orted) has not reaped
-    const char state = process_state(h);
-    EXPECT_TRUE(state == '?' || state == 'Z')
-        << "helper " << h << " outlived the run (state " << state << ")";
-  }
-  EXPECT_GE(history_rows(out_ / "history.csv"), 3u);
-  expect_history_readable(out_ / "history.csv");
-}
-
-// A helper that dies while it sleeps between solves: the next command to it fails, a NumericalFailure
-// that the run loop ends as any other (status 3, summary.json "failed"). Where it sleeps inside a solve (it
-// has sent its rows and waits for the solve command) the watchdog may end the run first: status 3 either way.
-TEST_F(HelperRankFaults, AHelperThatDiesBetweenCommandsFailsTheRunWithStatus3) {
-  auto run = start_mid_run("2", "12");
-  ASSERT_TRUE(run->running()) << run->wait(0s);
-  ASSERT_NE(kill_helper_when(*run, 'S'), 0) << "no helper was seen asleep";
-  const RunResult r = run->wait(120s);
-  EXPECT_EQ(r.exit_code, 3) << r;
-  const auto lines = r.isph_lines();
-  ASSERT_EQ(lines.size(), 1u) << r;
-  std::printf("%s\n", lines[0].c_str());
-  EXPECT_NE(lines[0].find("isph: run failed: the helper rank 1 of the pressure solve"), std::string::npos)
-      << r;
-  if (fs::exists(out_ / "summary.json")) {
-    EXPECT_EQ(json_string(read_file(out_ / "summary.json"), "status"), "failed");
-  }
-  expect_history_readable(out_ / "history.csv");
 }
 
 // --- output that cannot be written: status 2 naming the path -----------------------------------------

@@ -96,41 +96,5 @@ TEST(RunOutputs, TinyRunWritesSnapshotsSeriesAndPlots) {
   }
 }
 
-// numerics.ppe_ranks = 2 splits hypre's solve between the run and one helper process: another partition of
-// the smoother, so other iterates, but the same solution to the solver's tolerance (1e-8). Over 30 steps at
-// d/dx = 8 the body's trajectory must agree far below any physical scale.
-TEST(RunOutputs, PressureOnTwoRanksFollowsOneRank) {
-  TempDir scratch("ranks");
-  std::vector<Csv> histories;
-  for (const char* ranks : {"1", "2"}) {
-    const fs::path out = scratch / (std::string("ranks_") + ranks);
-    const RunResult r = run_isph(quiet_run_args(source_dir() / "cases/paper/C100.toml", out,
-                                                {"numerics.resolution=8", "numerics.max_steps=30",
-                                                 std::string("numerics.ppe_ranks=") + ranks}),
-                                 scratch.path());
-    ASSERT_EQ(r.exit_code, 0) << r;
-    EXPECT_TRUE(r.isph_lines().empty()) << "the helper rank did not start, or the run printed an error:\n"
-                                        << r;
-    histories.push_back(read_csv(out / "history.csv"));
-    ASSERT_EQ(histories.back().rows.size(), 30u);
-  }
-  const auto last = [&](std::size_t h, const char* column) {
-    return std::stod(histories[h].rows.back()[histories[h].column(column)]);
-  };
-  const double v1 = last(0, "v0"), v2 = last(1, "v0");
-  std::printf("after 30 steps: v0 = %.10f (1 rank), %.10f (2 ranks); y0 %.10f, %.10f\n", v1, v2,
-              last(0, "y0"), last(1, "y0"));
-  EXPECT_LT(v1, -0.01) << "the disk is falling";
-  EXPECT_LT(std::abs(v2 / v1 - 1.0), 1e-5);
-  EXPECT_LT(std::abs(last(1, "y0") - last(0, "y0")), 1e-7);
-  // The final residuals of the solves show that the solve was split (same to all digits only by chance).
-  std::size_t same_residuals = 0;
-  const int residual = histories[0].column("ppe_residual");
-  for (std::size_t k = 0; k < histories[0].rows.size(); ++k)
-    same_residuals += histories[0].rows[k][residual] == histories[1].rows[k][residual];
-  EXPECT_LT(same_residuals, histories[0].rows.size() / 2)
-      << "two ranks solved as one: was the solve split at all?";
-}
-
 }  // namespace
 }  // namespace isph::runs

@@ -38,7 +38,7 @@ std::string c100_text() {
 
 // C100 at d/dx = 8, one process, no output; `solver` and any further overrides.
 Model<2> c100(const std::string& solver, std::vector<std::string> more = {}) {
-  std::vector<std::string> sets = {"numerics.resolution=8", "numerics.ppe_ranks=1",
+  std::vector<std::string> sets = {"numerics.resolution=8",
                                    "numerics.ppe_solver=" + solver, "output.snapshot_interval=0",
                                    "output.plots=false"};
   sets.insert(sets.end(), more.begin(), more.end());

@@ -149,7 +149,7 @@ TEST(SolverMemory, ARestoredSolverSolvesToTheBitsOfTheOneItWasTakenFrom) {
   const CsrMatrix later = sim.pressure_system().matrix();
   const Vector later_rhs = sim.pressure_source();
 
-  auto solver = [] { return make_linear_solver(LinearSolverKind::bicgstab_amg, 1e-8, 500, 20, 1); };
+  auto solver = [] { return make_linear_solver(LinearSolverKind::bicgstab_amg, 1e-8, 500, 20); };
   const auto original = solver();
   Vector x = Vector::Zero(first_rhs.size());
   original->solve(first, first_rhs, x);

@@ -44,7 +44,7 @@ TEST(RunSize, TheParticleCountIsThatOfTheLayout) {
 // one rank and 1,105 MB on two.
 TEST(RunSize, TheMemoryFollowsTheMeasuredPeaks) {
   const RunSize one =
-      estimate_run_size(case_of("paper/C100.toml", {"numerics.resolution=48", "numerics.ppe_ranks=1"}));
+      estimate_run_size(case_of("paper/C100.toml", {"numerics.resolution=48"}));
   EXPECT_NEAR(one.bytes / (788680.0 * 1024.0), 1.0, 0.10);
   const RunSize two = estimate_run_size(case_of("paper/C100.toml", {"numerics.resolution=48"}));
   EXPECT_NEAR(two.bytes / ((793752.0 + 285488.0) * 1024.0), 1.0, 0.10);
@@ -72,7 +72,7 @@ TEST(RunSize, ACaseBeyondTheMemoryAvailableIsRefusedWithTheEstimateAndTheKey) {
 // 1.4 and 1.47 of Taylor-Green at 1000^2 on 2 and 4 ranks, docs/performance.md); a case too large for
 // this machine names the fewest ranks (a power of two) on which a rank would fit, and a rank's need there.
 TEST(RunSize, OnRanksARankTakesItsShareAndATooLargeCaseNamesTheRanksItWouldFitOn) {
-  const Model<2> c100 = case_of("paper/C100.toml", {"numerics.resolution=48", "numerics.ppe_ranks=1"});
+  const Model<2> c100 = case_of("paper/C100.toml", {"numerics.resolution=48"});
   const RunSize one = estimate_run_size(c100), four = estimate_run_size(c100, 4);
   EXPECT_EQ(four.ranks, 4);
   const double process = 20.0 * 1024 * 1024;

@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <array>
 #include <fstream>
 #include <sstream>
 
@@ -32,9 +33,23 @@ void read_key(const KeySpec<D>& spec, const toml::node& node, Model<D>& c, std::
   origins[key] = origin;
 }
 
+// Keys isph no longer reads, and what took their place.
+struct RetiredKey {
+  std::string_view section, name, instead;
+};
+constexpr std::array<RetiredKey, 1> retired_keys{{
+    {"numerics", "ppe_ranks",
+     "the helper ranks of the pressure solve are gone: a run on N processes, every phase distributed, is "
+     "started as `mpirun -np N isph run CASE` (README, \"On several MPI ranks\"); remove the key"},
+}};
+
 // A key of the other dimension's cases alone (domain.depth in 2D): the message says which dimension takes it.
+// A retired key says what replaced it.
 template <int D>
 std::string unknown_key_message(std::string_view section, const std::string& prefix, std::string_view name) {
+  for (const RetiredKey& key : retired_keys)
+    if (key.section == section && key.name == name)
+      return fmt::format("\"{}.{}\" is retired: {}", prefix, name, key.instead);
   constexpr int other = 5 - D;
   const bool of_other = other == 3 ? find_key<3>(section, name) != nullptr : find_key<2>(section, name) != nullptr;
   if (of_other)

@@ -381,9 +381,6 @@ std::vector<KeySpec<D>> make_keys() {
           "steps one BoomerAMG hierarchy may serve before it is rebuilt (bicgstab-amg); 1: every step"),
       choice<D>("ppe_smoother", &N::ppe_smoother, amg_smoother_names,
              "smoother of the BoomerAMG V-cycle (bicgstab-amg)"),
-      key<D>("ppe_ranks", &N::ppe_ranks, "", Range{1.0, 64.0, true, true},
-          "MPI ranks of the bicgstab-amg solve: this process and ppe_ranks - 1 helper processes"
-          " (the Eigen solvers ignore it)"),
       key<D>("reorder_interval", &N::reorder_interval, "steps", at_least(1),
           "steps between reorderings by cell"),
       key<D>("max_steps", &N::max_steps, "steps", at_least(0),

@@ -109,7 +109,6 @@ struct Numerics {
   int ppe_max_iterations = 2000;
   int ppe_amg_reuse = 20;     // steps one BoomerAMG hierarchy may serve (1: a new one every step)
   AmgSmoother ppe_smoother = AmgSmoother::symmetric_gauss_seidel;  // of the BoomerAMG V-cycle (docs/performance.md)
-  int ppe_ranks = 1;          // MPI ranks of the bicgstab-amg solve (this process and ppe_ranks - 1 helpers)
   int reorder_interval = 20;  // steps between reorderings of particles by cell
   int max_steps = 0;          // 0: no limit
   double memory_limit = 0.0;  // GiB a run may take (stepping/run_size.hpp); 0: what the machine has free

@@ -1,6 +1,6 @@
 // hypre's BoomerAMG as preconditioner of BiCGSTAB, behind the LinearSolver interface (notes §8), on this
-// process alone (hypre works on the PPE's own compressed rows, without a copy) or on several MPI ranks
-// (solver_ranks.hpp).
+// process alone (hypre works on the PPE's own compressed rows, without a copy) or over the ranks of a
+// distributed run (each rank's rows renumbered by GlobalRows).
 #include "isph/pressure/hypre_solver.hpp"
 
 #ifdef ISPH_HAVE_HYPRE
@@ -10,15 +10,10 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <memory>
-#include <optional>
 
 #include "isph/core/errors.hpp"
-#include "isph/core/parallel.hpp"
-#include "isph/core/step_progress.hpp"
 #include "isph/pressure/hypre_system.hpp"
-#include "isph/pressure/solver_ranks.hpp"
 
 namespace isph {
 
@@ -39,8 +34,7 @@ void refuse_small_file_size_limit() {
 
 class HypreBiCGSTAB final : public LinearSolver {
  public:
-  HypreBiCGSTAB(double tolerance, int max_iterations, int reuse, int ranks, AmgSmoother smoother,
-                bool keep_setup_matrix)
+  HypreBiCGSTAB(double tolerance, int max_iterations, int reuse, AmgSmoother smoother, bool keep_setup_matrix)
       : tolerance_(tolerance),
         max_iterations_(max_iterations),
         max_reuse_(reuse),
@@ -48,25 +42,12 @@ class HypreBiCGSTAB final : public LinearSolver {
         keep_setup_matrix_(keep_setup_matrix) {
     refuse_small_file_size_limit();
     ensure_mpi();
-    if (ranks > 1) {
-      std::string failure;
-      {
-        StepProgress step(
-            fmt::format("starting {} helper rank{} of the pressure solve", ranks - 1, ranks > 2 ? "s" : ""));
-        ranks_ = SolverRanks::spawn(ranks, failure);
-      }
-      if (!ranks_)
-        std::fprintf(stderr,
-                     "isph: numerics.ppe_ranks = %d: the helper ranks did not start (%s); the pressure "
-                     "is solved on this process alone\n",
-                     ranks, failure.c_str());
-    }
   }
 
   // The distributed run's solve: `rows` numbers the rows of every rank of `comm` (hypre_solver.hpp).
   HypreBiCGSTAB(MPI_Comm comm, const GlobalRows& rows, double tolerance, int max_iterations, int reuse,
                 AmgSmoother smoother)
-      : HypreBiCGSTAB(tolerance, max_iterations, reuse, 1, smoother, false) {
+      : HypreBiCGSTAB(tolerance, max_iterations, reuse, smoother, false) {
     comm_ = comm;
     rows_ = &rows;
   }
@@ -79,18 +60,12 @@ class HypreBiCGSTAB final : public LinearSolver {
     }
     // The whole system's size, this rank's first row and its count of rows.
     const std::array<int, 3> shape = rows_ ? std::array<int, 3>{rows_->total, rows_->first, rows_->count}
-                                           : std::array<int, 3>{n, 0, ranks_ ? ranks_->first_row(1, n) : n};
+                                           : std::array<int, 3>{n, 0, n};
     // A new system, and so a new hierarchy, where any rank's rows changed: the ranks decide together.
     if (!system_ || over_ranks(shape != shape_ ? 1.0 : 0.0, MPI_MAX) > 0.0) {
       system_.reset();
-      system_ = std::make_unique<HypreSystem>(ranks_ ? ranks_->comm() : comm_, shape[0], shape[1], shape[2]);
+      system_ = std::make_unique<HypreSystem>(comm_, shape[0], shape[1], shape[2]);
       shape_ = shape;
-    }
-    std::optional<HelperWatchdog::Solve> watched;  // from the first message to a helper to the last
-    if (ranks_) {
-      watched.emplace(ranks_->watchdog(), n);
-      release_idle_threads();
-      ranks_->send_rows(A, b);
     }
     if (rows_) global_columns(A, *rows_, global_column_);
     system_->set_rows({A.row_start.data(), rows_ ? global_column_.data() : A.column.data(), A.value.data()});
@@ -127,7 +102,6 @@ class HypreBiCGSTAB final : public LinearSolver {
 
  private:
   SolveReport run(const CsrMatrix& A, Vector& x, bool rebuild) {
-    if (ranks_) ranks_->send_solve(x, rebuild, tolerance_, max_iterations_, smoother_);
     std::copy_n(x.data(), system_->count(), system_->x());
     if (rebuild) {
       system_->rebuild_hierarchy(tolerance_, max_iterations_, smoother_);
@@ -136,7 +110,6 @@ class HypreBiCGSTAB final : public LinearSolver {
     }
     SolveReport report = system_->solve(tolerance_);
     std::copy_n(system_->x(), system_->count(), x.data());
-    if (ranks_) ranks_->receive_solution(x);
     report.converged = report.converged && over_ranks(x.allFinite() ? 1.0 : 0.0, MPI_MIN) == 1.0;
     return report;
   }
@@ -155,7 +128,6 @@ class HypreBiCGSTAB final : public LinearSolver {
   MPI_Comm comm_ = MPI_COMM_SELF;  // this process alone (a distributed run's: all its ranks)
   const GlobalRows* rows_ = nullptr;  // a distributed run's numbering, or none
   std::vector<std::int32_t> global_column_;
-  std::unique_ptr<SolverRanks> ranks_;   // the helper ranks, if any (declared first: destroyed last)
   std::unique_ptr<HypreSystem> system_;  // this process's rows, reused while the size stays
   Vector guess_;
   SolverMemory memory_;  // the matrix of the last set-up and the solves on it: what a checkpoint needs
@@ -169,9 +141,8 @@ std::unique_ptr<LinearSolver> make_distributed_hypre_solver(MPI_Comm comm, const
 }
 
 std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterations, int amg_reuse,
-                                                int ranks, AmgSmoother smoother, bool keep_setup_matrix) {
-  return std::make_unique<HypreBiCGSTAB>(tolerance, max_iterations, amg_reuse, ranks, smoother,
-                                         keep_setup_matrix);
+                                                AmgSmoother smoother, bool keep_setup_matrix) {
+  return std::make_unique<HypreBiCGSTAB>(tolerance, max_iterations, amg_reuse, smoother, keep_setup_matrix);
 }
 
 }  // namespace isph
@@ -181,7 +152,7 @@ std::unique_ptr<LinearSolver> make_hypre_solver(double tolerance, int max_iterat
 #include "isph/core/errors.hpp"
 
 namespace isph {
-std::unique_ptr<LinearSolver> make_hypre_solver(double, int, int, int, AmgSmoother, bool) {
+std::unique_ptr<LinearSolver> make_hypre_solver(double, int, int, AmgSmoother, bool) {
   throw InputError(
       "numerics.ppe_solver = \"bicgstab-amg\": this isph was built without hypre (libhypre-dev)");
 }

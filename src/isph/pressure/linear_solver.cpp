@@ -59,13 +59,13 @@ class EigenBiCGSTAB final : public LinearSolver {
 }  // namespace
 
 std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind, double tolerance, int max_iterations,
-                                                 int amg_reuse, int ranks, AmgSmoother smoother,
+                                                 int amg_reuse, AmgSmoother smoother,
                                                  bool keep_setup_matrix) {
   switch (kind) {
     case LinearSolverKind::bicgstab_jacobi:
       return std::make_unique<EigenBiCGSTAB<Eigen::DiagonalPreconditioner<double>>>(tolerance, max_iterations);
     case LinearSolverKind::bicgstab_amg:
-      return make_hypre_solver(tolerance, max_iterations, amg_reuse, ranks, smoother, keep_setup_matrix);
+      return make_hypre_solver(tolerance, max_iterations, amg_reuse, smoother, keep_setup_matrix);
     case LinearSolverKind::bicgstab_ilut:
       break;
   }

@@ -37,12 +37,12 @@ class LinearSolver {
   virtual void restore(const SolverMemory&) {}
 };
 
-// amg_reuse: steps one AMG hierarchy may serve; ranks: MPI ranks of the solve; keep_setup_matrix: keep a
-// copy of the matrix of each AMG set-up in SolverMemory, which only a checkpoint needs (12 bytes a nonzero,
-// some 1.3 KB a particle in 3D); all three bicgstab-amg only: the Eigen solvers run on this process, with
-// its OpenMP threads.
+// This process's solve (a distributed run's is its RankExchange's). amg_reuse: steps one AMG hierarchy may
+// serve; keep_setup_matrix: keep a copy of the matrix of each AMG set-up in SolverMemory, which only a
+// checkpoint needs (12 bytes a nonzero, some 1.3 KB a particle in 3D); these and the smoother bicgstab-amg
+// only: the Eigen solvers run with this process's OpenMP threads.
 std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind, double tolerance, int max_iterations,
-                                                 int amg_reuse = 20, int ranks = 1,
+                                                 int amg_reuse = 20,
                                                  AmgSmoother smoother = AmgSmoother::l1_gauss_seidel,
                                                  bool keep_setup_matrix = true);
 

@@ -34,7 +34,6 @@ double bytes_per_particle(LinearSolverKind solver) {
   return 6000.0;
 }
 constexpr double implicit_viscosity_bytes = 250.0;  // per particle, with numerics.viscous_step = "implicit"
-constexpr double helper_bytes = 1300.0;             // per particle in the helper ranks' rows (bicgstab-amg)
 
 // A 3D particle has about four times the neighbours, and so the matrix rows and pairs, of a 2D one, with
 // a more compact neighbour list (docs/decisions.md, "Three dimensions"): 6,262 bytes a particle measured in
@@ -108,9 +107,6 @@ RunSize estimate_run_size(const Model<D>& c, int ranks_of_run) {
     return size;
   }
   size.bytes = process_bytes + size.particles * per_particle;
-  const int ranks = c.numerics.ppe_solver == LinearSolverKind::bicgstab_amg ? c.numerics.ppe_ranks : 1;
-  if (ranks > 1)
-    size.bytes += (ranks - 1) * process_bytes + helper_bytes * size.particles * (ranks - 1) / ranks;
   return size;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The size of a run before its set-up: about how many particles its layout makes and how much memory the
-// run takes at its peak (this process and the pressure solve's helper ranks together, from peak resident
-// sizes measured on this code: docs/decisions.md), against the memory the machine has free. A case that
+// run takes at its peak (a process's, or a rank's of a distributed run, from peak resident sizes measured
+// on this code: docs/decisions.md), against the memory the machine has free. A case that
 // would not fit, or that isph's 32-bit indices cannot hold, is refused before anything is allocated.
 #include <optional>
 #include <string>
@@ -13,11 +13,11 @@ namespace isph {
 struct RunSize {
   double particles = 0.0;
   double matrix_entries = 0.0;  // of the pressure matrix
-  double bytes = 0.0;           // at the peak: every process of the run together, or on ranks one rank's
+  double bytes = 0.0;           // at the peak: the process's, or on ranks one rank's
   int ranks = 1;                // the MPI ranks the particles are spread over (mpirun -np)
 };
 
-// On one process (with numerics.ppe_ranks' helpers), or for one of `ranks` MPI ranks of a distributed run.
+// On one process, or for one of `ranks` MPI ranks of a distributed run.
 template <int D>
 RunSize estimate_run_size(const Model<D>& c, int ranks = 1);
 

@@ -71,8 +71,7 @@ Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed, std::
       solver_(ranks_ ? (refuse_what_is_not_distributed(), ranks_->pressure_solver(model_.numerics))
                      : make_linear_solver(model_.numerics.ppe_solver, model_.numerics.ppe_tolerance,
                                           model_.numerics.ppe_max_iterations, model_.numerics.ppe_amg_reuse,
-                                          model_.numerics.ppe_ranks, model_.numerics.ppe_smoother,
-                                          model_.output.checkpoints)),
+                                          model_.numerics.ppe_smoother, model_.output.checkpoints)),
       kernel_(model_.numerics.kernel, model_.h()),
       colour_kernel_(model_.numerics.colour_kernel, model_.h()),
       viscous_{model_.numerics.viscous_operator, model_.numerics.viscosity_blending, laplacian_eta2(),
@@ -165,9 +164,6 @@ void Simulation<D>::refuse_what_is_not_distributed() const {
   };
   if (num.viscous_step == ViscousStep::backward_euler && num.viscous_preconditioner == ViscousPreconditioner::amg)
     refuse("numerics.viscous_preconditioner = \"amg\" (choose \"stiff-block\" or \"jacobi\")");
-  if (num.ppe_ranks > 1)
-    throw InputError("numerics.ppe_ranks: under mpirun -np N the pressure is solved on the run's own N ranks; "
-                     "remove numerics.ppe_ranks");
 }
 
 template <int D>

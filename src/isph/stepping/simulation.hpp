@@ -38,7 +38,7 @@ class Simulation {
   Simulation(Model<D> model, State<D> state);
   // One rank of a distributed run (stepping/rank_exchange.hpp): every rank lays out the case alike and keeps
   // its share; the step then runs over this rank's own particles, the bodies' sums over the ranks. InputError
-  // for what is not distributed yet (the implicit viscous step, numerics.ppe_ranks). Between steps
+  // for what is not distributed yet (the implicit viscous step's AMG preconditioner). Between steps
   // particles() holds the rank's own particles alone, and a body's members are its particles among them.
   Simulation(Model<D> model, std::unique_ptr<RankExchange<D>> ranks);
   // One rank of a distributed run continued from its share of a checkpoint (CheckpointShare), on as many
