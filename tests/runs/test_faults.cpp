@@ -258,10 +258,10 @@ TEST(RunSize, ATypoInTheBoxIsRefusedByCheckAndRun) {
 
 TEST(RunSize, TheMemoryLimitKeySetsTheLimit) {
   TempDir scratch("limit");
-  // C100 as shipped: about 62,200 particles and 0.187 GiB; check says so.
+  // C100 as shipped: about 62,200 particles and 0.13 GiB; check says so.
   const RunResult fits = run_isph({"check", c100().string()}, scratch.path());
   EXPECT_EQ(fits.exit_code, 0) << fits;
-  EXPECT_NE(fits.out.find("about 62,200 particles and 0.187 GiB of memory"), std::string::npos) << fits;
+  EXPECT_NE(fits.out.find("about 62,200 particles and 0.13 GiB of memory"), std::string::npos) << fits;
   const RunResult refused =
       run_isph({"check", c100().string(), "--set", "numerics.memory_limit=0.1"}, scratch.path());
   EXPECT_EQ(refused.exit_code, 2) << refused;

@@ -201,6 +201,15 @@ TEST(CaseFileErrors, UnknownKey) {
   expect_contains(error_of_text(kOneBody + "[numerix]\n"), "unknown section \"[numerix]\"");
 }
 
+// The helper ranks' key, retired: the message says what replaced it, in a file and from --set.
+TEST(CaseFileErrors, TheRetiredPpeRanksNamesMpirun) {
+  const std::string message = error_of_text("[[bodies]]\n\n[numerics]\nppe_ranks = 2\n");
+  expect_contains(message, "case:4:");
+  expect_contains(message, "\"numerics.ppe_ranks\" is retired");
+  expect_contains(message, "mpirun -np N isph run CASE");
+  expect_contains(error_of_text(kOneBody, {"numerics.ppe_ranks=1"}), "\"numerics.ppe_ranks\" is retired");
+}
+
 TEST(CaseFileErrors, WrongType) {
   const std::string message = error_of_text("[fluid]\nreynolds = \"high\"\n" + kOneBody);
   expect_contains(message, "case:2:");
