@@ -64,11 +64,24 @@ void place_rigidly(const RigidBody<D>& body, ParticleSet<D>& particles, const Do
 }
 
 template <int D>
+CentreSums<D> centre_sums(const RigidBody<D>& body, const ParticleSet<D>& particles, Vec<D> near,
+                          const Domain<D>& domain) {
+  CentreSums<D> sums;
+  for (auto j : body.members) sums.position += domain.nearest_image(particles.position[j], near);
+  sums.count = static_cast<double>(body.members.size());
+  return sums;
+}
+
+template <int D>
 void set_reference_shape(RigidBody<D>& body, ParticleSet<D>& particles, Vec<D> near, const Domain<D>& domain,
                          Orientation<D> orientation) {
-  Vec<D> sum;
-  for (auto j : body.members) sum += domain.nearest_image(particles.position[j], near);
-  body.state.centre = domain.wrap((1.0 / static_cast<double>(body.members.size())) * sum);
+  set_reference_shape(body, particles, centre_sums(body, particles, near, domain), domain, orientation);
+}
+
+template <int D>
+void set_reference_shape(RigidBody<D>& body, ParticleSet<D>& particles, const CentreSums<D>& sums,
+                         const Domain<D>& domain, Orientation<D> orientation) {
+  body.state.centre = domain.wrap((1.0 / sums.count) * sums.position);
   body.state.orientation = orientation;
   for (auto j : body.members)
     particles.body_offset[j] = to_body(domain.separation(particles.position[j], body.state.centre), orientation);
@@ -94,6 +107,9 @@ void collect_members(const ParticleSet<D>& particles, std::vector<RigidBody<D>>&
                                         RigidWeights, const Domain<D>&);                                          \
   template void place_rigidly(const RigidBody<D>&, ParticleSet<D>&, const Domain<D>&);                            \
   template void set_reference_shape(RigidBody<D>&, ParticleSet<D>&, Vec<D>, const Domain<D>&, Orientation<D>);    \
+  template CentreSums<D> centre_sums(const RigidBody<D>&, const ParticleSet<D>&, Vec<D>, const Domain<D>&);       \
+  template void set_reference_shape(RigidBody<D>&, ParticleSet<D>&, const CentreSums<D>&, const Domain<D>&,        \
+                                    Orientation<D>);                                                              \
   template void collect_members(const ParticleSet<D>&, std::vector<RigidBody<D>>&);
 ISPH_RIGID_BODY(2)
 ISPH_RIGID_BODY(3)

@@ -109,6 +109,19 @@ void place_rigidly(const RigidBody<D>& body, ParticleSet<D>& particles, const Do
 template <int D>
 void set_reference_shape(RigidBody<D>& body, ParticleSet<D>& particles, Vec<D> near, const Domain<D>& domain = {},
                          Orientation<D> orientation = {});
+// The same in two stages, as a distributed run takes it: the sums of the mean over the body's particles
+// that a process holds (added over the ranks), then the shape about their centre.
+template <int D>
+struct CentreSums {
+  Vec<D> position;  // sum of the unwrapped positions
+  double count = 0.0;
+};
+template <int D>
+CentreSums<D> centre_sums(const RigidBody<D>& body, const ParticleSet<D>& particles, Vec<D> near,
+                          const Domain<D>& domain);
+template <int D>
+void set_reference_shape(RigidBody<D>& body, ParticleSet<D>& particles, const CentreSums<D>& sums,
+                         const Domain<D>& domain, Orientation<D> orientation);
 
 // Rebuild the member lists of all bodies from the phase field.
 template <int D>

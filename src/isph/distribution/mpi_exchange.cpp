@@ -31,19 +31,6 @@ MpiExchange<D>::MpiExchange(MPI_Comm comm, const Domain<D>& domain, PartitionMet
 }
 
 template <int D>
-void MpiExchange<D>::keep_share(ParticleSet<D>& particles) {
-  std::vector<std::size_t> kept;  // the share's indices first: the ids move with the other fields
-  for (std::size_t i = 0; i < particles.size(); ++i)
-    if (particles.id[i] % ranks_ == rank_) kept.push_back(i);
-  particles.for_each_field([&](std::string_view, auto& field, bool) {
-    for (std::size_t k = 0; k < kept.size(); ++k) field[k] = field[kept[k]];
-  });
-  particles.resize(kept.size());
-  particles.shrink_to_fit();  // the whole layout's memory given back: a rank holds its share
-  owned_ = kept.size();
-}
-
-template <int D>
 bool MpiExchange<D>::gather_own(ParticleSet<D>& particles, bool regroup) {
   drop_copies(particles);
   if (partitions_ > 0 && !regroup) return false;

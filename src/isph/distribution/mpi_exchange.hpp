@@ -26,8 +26,7 @@ class MpiExchange final : public RankExchange<D> {
  public:
   MpiExchange(MPI_Comm comm, const Domain<D>& domain, PartitionMethod method = PartitionMethod::rcb);
 
-  void keep_share(ParticleSet<D>& particles) override;
-  void keep_read_share(const ParticleSet<D>& particles) override { owned_ = particles.size(); }
+  void keep_share(const ParticleSet<D>& particles) override { owned_ = particles.size(); }
   bool gather_own(ParticleSet<D>& particles, bool regroup) override;
   // The own particles are always the first owned_ (keep_share and gather_own count them; the halo only
   // appends), so cutting the set there drops the copies, or nothing where there are none.

@@ -122,16 +122,37 @@ void each_lattice_point(const Model<2>& c, F&& add, const std::function<void(dou
   }
 }
 
-// Particles at these positions with their phases, ids in order; fields other than position, phase, id and
-// the unit psi, density and viscosity are zeroed.
+// The points of a layout as they come, a share's alone kept: positions and ids (the index of the point
+// among all the layout's).
+template <int D>
+struct SharedPoints {
+  LayoutShare share;
+  std::vector<Vec<D>> positions;
+  std::vector<std::int32_t> ids;
+  std::int64_t count = 0;  // the points so far, the share's and the others'
+  void add(Vec<D> p) {
+    if (share.keeps(count)) {
+      positions.push_back(p);
+      ids.push_back(static_cast<std::int32_t>(count));
+    }
+    ++count;
+  }
+  void add_all(const std::vector<Vec<D>>& points) {
+    for (Vec<D> p : points) add(p);
+  }
+};
+
+// Particles at these points with their phases and ids; fields other than position, phase, id and the unit
+// psi, density and viscosity are zeroed.
 template <int D, class Phase>
-ParticleSet<D> particles_at(const std::vector<Vec<D>>& positions, Phase&& phase_of) {
+ParticleSet<D> particles_at(const SharedPoints<D>& points, Phase&& phase_of) {
+  const std::vector<Vec<D>>& positions = points.positions;
   ParticleSet<D> particles;
   particles.resize(positions.size());
   for (std::size_t i = 0; i < positions.size(); ++i) {
     particles.position[i] = positions[i];
     particles.phase[i] = phase_of(positions[i]);
-    particles.id[i] = static_cast<std::int32_t>(i);
+    particles.id[i] = points.ids[i];
     particles.number_density[i] = 1.0;
     particles.density[i] = 1.0;
     particles.viscosity[i] = 1.0;
@@ -159,24 +180,27 @@ double layout_size_estimate(const Model<3>& c) {
          std::floor(c.domain.depth / dx + 1e-9);
 }
 
-ParticleSet<3> make_layout(const Model<3>& c, const std::function<void(double)>& progress) {
+ParticleSet<3> make_layout(const Model<3>& c, const std::function<void(double)>& progress, LayoutShare share) {
   if (c.numerics.layout == Layout::rings)
     throw InputError("numerics.layout = \"rings\": a 3D case takes \"lattice\" (the rings circle a disk)");
   std::vector<Solid> shapes;
   for (std::size_t b = 0; b < c.bodies.size(); ++b) shapes.push_back(shape_of(c.bodies[b], b));
   std::array<LatticeAxis, 3> axes;
   for (int k = 0; k < 3; ++k) axes[k] = lattice_axis(c.domain.length(k), c.dx(), c.domain.periodic(k));
-  std::vector<Vec3> positions;
-  positions.reserve(static_cast<std::size_t>(axes[0].count) * axes[1].count * axes[2].count);
   const bool fitted = c.numerics.layout == Layout::body_fitted;
+  SharedPoints<3> points{fitted ? LayoutShare{} : share, {}, {}, 0};  // a fitted layout's share taken at the end
+  const auto lattice_points = static_cast<std::size_t>(axes[0].count) * axes[1].count * axes[2].count;
+  points.positions.reserve(lattice_points / static_cast<std::size_t>(points.share.parts) + 1);
+  points.ids.reserve(points.positions.capacity());
   const double lattice_share = fitted ? 0.1 : 1.0;  // of the progress, the rest the packing's
   for (int l = 0; l < axes[2].count; ++l) {
     if (progress) progress(lattice_share * l / axes[2].count);
     for (int j = 0; j < axes[1].count; ++j)
       for (int i = 0; i < axes[0].count; ++i)
-        positions.push_back({(i + 0.5) * axes[0].spacing, (j + 0.5) * axes[1].spacing, (l + 0.5) * axes[2].spacing});
+        points.add({(i + 0.5) * axes[0].spacing, (j + 0.5) * axes[1].spacing, (l + 0.5) * axes[2].spacing});
   }
   if (fitted) {
+    std::vector<Vec3>& positions = points.positions;
     // Every solid but the spheres packed into the lattice; the spheres on their shells, whose drag is nearer
     // the reference than on a packed lattice (docs/decisions.md, "Bodies in three dimensions": "Layout").
     std::vector<PlacedSolid> packed;
@@ -188,16 +212,19 @@ ParticleSet<3> make_layout(const Model<3>& c, const std::function<void(double)>&
                                   [&](double share) { if (progress) progress(lattice_share + (1.0 - lattice_share) * share); });
     for (std::size_t b = 0; b < c.bodies.size(); ++b)
       if (c.bodies[b].shape == SolidKind::sphere) fit_sphere(c, b, positions);
+    const std::vector<Vec3> all = std::move(positions);
+    points = SharedPoints<3>{share, {}, {}, 0};
+    points.add_all(all);
   }
-  return particles_at(positions, [&](Vec3 p) { return owner(c, shapes, p); });
+  return particles_at(points, [&](Vec3 p) { return owner(c, shapes, p); });
 }
 
-ParticleSet<2> make_layout(const Model<2>& c, const std::function<void(double)>& progress) {
+ParticleSet<2> make_layout(const Model<2>& c, const std::function<void(double)>& progress, LayoutShare share) {
   std::vector<Shape> shapes;
   for (std::size_t b = 0; b < c.bodies.size(); ++b) shapes.push_back(shape_of(c.bodies[b], b));
-  std::vector<Vec2> positions;
+  SharedPoints<2> points{share, {}, {}, 0};
   auto add = [&](Vec2 p) {
-    if (clear_of_walls(c, p)) positions.push_back(p);
+    if (clear_of_walls(c, p)) points.add(p);
   };
   if (c.numerics.layout == Layout::rings) {
     each_ring_point(c, add, progress);
@@ -208,10 +235,10 @@ ParticleSet<2> make_layout(const Model<2>& c, const std::function<void(double)>&
     for (std::size_t b = 0; b < c.bodies.size(); ++b)
       placed.push_back({&shapes[b], c.bodies[b].center, c.bodies[b].angle});
     // The packing measures psi with the quintic kernel of the case's h, whatever kernel the case uses.
-    positions = body_fitted_positions(c.domain, c.dx(), kernel_support(KernelKind::quintic, c.h()), placed,
-                                      progress);
+    points.add_all(body_fitted_positions(c.domain, c.dx(), kernel_support(KernelKind::quintic, c.h()), placed,
+                                         progress));
   }
-  return particles_at(positions, [&](Vec2 p) { return owner(c, shapes, p); });
+  return particles_at(points, [&](Vec2 p) { return owner(c, shapes, p); });
 }
 
 }  // namespace isph

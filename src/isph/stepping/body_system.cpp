@@ -29,13 +29,17 @@ void BodySystem<D>::set_up(State<D>& state, bool resumed) {
   auto& particles = state.particles;
   motions_.resize(state.bodies.size());
   isph::collect_members(particles, state.bodies);
+  // A new run's bodies: the centre of each one's particles, over the ranks that hold them.
+  std::vector<CentreSums<D>> centres(resumed ? 0 : state.bodies.size());
+  for (std::size_t b = 0; b < centres.size(); ++b)
+    centres[b] = centre_sums(state.bodies[b], particles, model_.bodies[b].center, model_.domain);
+  sum_in_rank_order(ranks_, centres);
   for (std::size_t b = 0; b < state.bodies.size(); ++b) {
     auto& body = state.bodies[b];
     if (sum_over_ranks(ranks_, static_cast<double>(body.members.size())) == 0.0)
       throw InputError(fmt::format("bodies.{}: the body holds no particle at this resolution", b));
     if (!resumed)
-      set_reference_shape(body, particles, model_.bodies[b].center, model_.domain,
-                          initial_orientation(model_.bodies[b]));
+      set_reference_shape(body, particles, centres[b], model_.domain, initial_orientation(model_.bodies[b]));
     held_.emplace_back(model_.bodies[b], b, model_.physical);
     any_held_ = any_held_ || model_.bodies[b].held();
     shapes_.push_back(shape_of(model_.bodies[b], b));

@@ -23,12 +23,9 @@ namespace isph {
 template <int D>
 class RankExchange : public OverRanks {
  public:
-  // Of a layout that every rank made alike, keeps this rank's share (ids rank, rank + ranks, ...), which the
-  // first gather_own partitions.
-  virtual void keep_share(ParticleSet<D>& particles) = 0;
-  // A share read from a checkpoint (restart/checkpoint_file.hpp): kept as it stands, which the first
-  // gather_own partitions.
-  virtual void keep_read_share(const ParticleSet<D>& particles) = 0;
+  // This rank's share of the particles, as it stands: of a new layout (particles/layout.hpp, LayoutShare)
+  // or of a checkpoint (restart/checkpoint_file.hpp); the first gather_own partitions it.
+  virtual void keep_share(const ParticleSet<D>& particles) = 0;
   // Drops the copies, re-partitions where the parts' imbalance passes the threshold (and at the first call),
   // and sends each particle to the rank whose part holds it now: afterwards `particles` holds this rank's
   // own particles alone. The partition is checked and the particles sent only where `regroup` (every rank

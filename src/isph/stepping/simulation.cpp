@@ -33,6 +33,19 @@ std::int32_t nearest(const ParticleSet<D>& p, Vec<D> target) {
   return best;
 }
 
+// The id of the particle nearest to target: over the ranks of a distributed run the nearest of theirs, of
+// equally near ones the smallest id (the first in a layout's order, as on one process).
+template <int D>
+std::int32_t nearest_id(const ParticleSet<D>& p, Vec<D> target, const OverRanks* ranks) {
+  if (!ranks) return p.id[nearest(p, target)];
+  const double mine = p.size() == 0 ? INFINITY : norm2(p.position[nearest(p, target)] - target);
+  const double least = ranks->min(mine);
+  double id = INFINITY;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (norm2(p.position[i] - target) == least) id = std::min(id, static_cast<double>(p.id[i]));
+  return static_cast<std::int32_t>(ranks->min(id));
+}
+
 template <class T>
 void permute(std::vector<T>& field, const std::vector<std::int32_t>& order, std::vector<T>& scratch) {
   scratch.resize(field.size());
@@ -94,36 +107,33 @@ Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed, std::
   } else {
     {
       StepProgress step("laying out about " + count_text(layout_size_estimate(model_)) + " particles");
-      particles = make_layout(model_, step.reporter());
+      // A distributed run's rank makes its share of the layout alone (ids rank, rank + ranks, ...).
+      particles = make_layout(model_, step.reporter(),
+                              ranks_ ? LayoutShare{ranks_->rank(), ranks_->ranks()} : LayoutShare{});
     }
-    if (particles.size() == 0)
+    if (sum_over_ranks(ranks_.get(), static_cast<double>(particles.size())) == 0.0)
       throw InputError(fmt::format("the layout holds no particle: the box {} x {} is smaller than the spacing "
                                    "dx = {:g} (domain.width, domain.height, numerics.resolution)",
                                    model_.domain.width, model_.domain.height, model_.dx()));
     state_.bodies.resize(model_.bodies.size());
   }
   const StepProgress rest("setting up the bodies and the workspace");
-  // A distributed run's share: a checkpoint's is this rank's as it stands (the bodies set up on it, their
-  // sums over the ranks); a new layout is every rank's alike, the share kept after the bodies' set-up.
-  auto keep_share = [&] {
-    if (resumed)
-      ranks_->keep_read_share(particles);
-    else
-      ranks_->keep_share(particles);
+  // A distributed run's share, a new layout's or a checkpoint's, is this rank's as it stands: the bodies
+  // are set up on it, their sums over the ranks.
+  if (ranks_) {
+    ranks_->keep_share(particles);
     bodies_.share(state_, ranks_.get());
-  };
-  if (ranks_ && resumed) keep_share();
+  }
   bodies_.set_up(state_, resumed.has_value());
   if (!resumed) {
     if (!model_.initial.at_rest()) set_initial_velocity();
     bodies_.set_initial_motion(state_);
     // Pin the pressure at t = 0 near the top centre; the body only descends (notes §8).
-    state_.pinned_id = particles.id[nearest(particles, top_centre(model_.domain))];
+    state_.pinned_id = nearest_id(particles, top_centre(model_.domain), ranks_.get());
   }
   // The bodies' state at the start of the step: advance() sets it every step; a phase called on its own (a
   // benchmark's) reads it as the state the simulation starts from, its initial motion included.
   bodies_.start_step(state_);
-  if (ranks_ && !resumed) keep_share();
   const auto pinned = std::find(particles.id.begin(), particles.id.end(), state_.pinned_id);
   if (sum_over_ranks(ranks_.get(), pinned == particles.id.end() ? 0.0 : 1.0) == 0.0)
     throw InputError(fmt::format("the state has no particle {} (the pressure reference)", state_.pinned_id));
