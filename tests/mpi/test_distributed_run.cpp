@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -171,6 +172,56 @@ void expect_rank_independent(const Flow& flow) {
   EXPECT_LE(ranks.body_velocity, bound(1e-6, tolerance.body_velocity));
   EXPECT_LE(ranks.time, bound(1e-8, tolerance.time));
   EXPECT_LE(ranks.kinetic_energy, bound(1e-8, tolerance.kinetic_energy));
+}
+
+// What a step computes before its first linear solve is the same bits on any partition (the particles'
+// neighbours in an order of their ids, the bodies' sums reproducible): after one step of a distributed run
+// on this rank alone and on all ranks, each particle's row of the pressure equation, found by id, has the same
+// diagonal, the same off-diagonal values and the same right-hand side -div u* / dt (u* with the viscous
+// term, the body force, the colour's blending and the rigid projection in it), bit for bit.
+template <int D>
+void expect_the_same_bits_on_any_partition(const Flow& flow) {
+  const Model<D> model = model_of<D>(flow);
+  Simulation<D> alone(model, std::make_unique<MpiExchange<D>>(MPI_COMM_SELF, model.domain));
+  Simulation<D> part(model, std::make_unique<MpiExchange<D>>(MPI_COMM_WORLD, model.domain));
+  alone.advance();
+  part.advance();
+  auto rows_by_id = [](const Simulation<D>& s) {
+    std::map<std::int32_t, std::vector<double>> rows;
+    const CsrMatrix& A = s.pressure_system().matrix();
+    for (std::size_t i = 0; i < s.own(); ++i) {
+      const auto first = static_cast<std::size_t>(A.row_start[i]), last = static_cast<std::size_t>(A.row_start[i + 1]);
+      std::vector<double> row = {s.pressure_source()[static_cast<Eigen::Index>(i)], A.value[first]};
+      std::vector<double> others(A.value.begin() + static_cast<std::ptrdiff_t>(first) + 1,
+                                 A.value.begin() + static_cast<std::ptrdiff_t>(last));
+      std::sort(others.begin(), others.end());
+      row.insert(row.end(), others.begin(), others.end());
+      rows[s.particles().id[i]] = row;
+    }
+    return rows;
+  };
+  const auto reference = rows_by_id(alone), mine = rows_by_id(part);
+  long long differing = 0;
+  for (const auto& [id, row] : mine) differing += reference.at(id) == row ? 0 : 1;
+  differing = test::sum_over_ranks(differing);
+  if (rank_of() == 0)
+    std::printf("[ %s, %d ranks ] rows of the first step's pressure equation not bit for bit: %lld\n", flow.name,
+                ranks_of(), differing);
+  EXPECT_EQ(differing, 0);
+}
+
+TEST(DistributedRun, TheFirstStepIsTheSameBitsOnAnyPartition) {
+  expect_the_same_bits_on_any_partition<2>({"verification/taylor_green", {"numerics.resolution=24"}, 1});
+  expect_the_same_bits_on_any_partition<2>({"paper/C100",
+                                            {"numerics.resolution=8", "domain.width=4", "domain.height=6",
+                                             "bodies.0.diameter=2.2", "bodies.0.center=[2.0, 3.2]"},
+                                            1});
+  expect_the_same_bits_on_any_partition<3>({"verification/couette_3d", {"numerics.resolution=16"}, 1});
+  expect_the_same_bits_on_any_partition<3>({"examples/two_spheres_drafting",
+                                            {"numerics.resolution=4", "domain.width=3.5", "domain.height=5",
+                                             "domain.depth=3", "bodies.0.center=[1.0, 2.5, 1.5]",
+                                             "bodies.1.center=[2.2, 3.3, 1.5]"},
+                                            1});
 }
 
 TEST(DistributedRun, TaylorGreenIn2dPeriodicWithShifting) {

@@ -27,6 +27,12 @@ FluidLoad<D> operator+(FluidLoad<D> a, FluidLoad<D> b) {
   return {a.force + b.force, a.torque + b.torque};
 }
 template <int D>
+FluidLoad<D>& operator+=(FluidLoad<D>& a, const FluidLoad<D>& b) {
+  a.force += b.force;
+  a.torque += b.torque;
+  return a;
+}
+template <int D>
 FluidLoad<D> operator-(FluidLoad<D> a, FluidLoad<D> b) {
   return {a.force - b.force, a.torque - b.torque};
 }

@@ -2,38 +2,6 @@
 
 namespace isph {
 
-namespace {
-template <int D>
-double weight_of(const ParticleSet<D>& p, std::int32_t j, RigidWeights weights) {
-  return weights == RigidWeights::mass ? p.density[j] / p.number_density[j] : 1.0;  // m_j = rho_j V_j
-}
-}  // namespace
-
-template <int D>
-MomentumSums<D> momentum_sums(const RigidBody<D>& body, const ParticleSet<D>& particles,
-                              const std::vector<Vec<D>>& u, RigidWeights weights) {
-  MomentumSums<D> sums;
-  for (const auto j : body.members) {
-    const double w = weight_of(particles, j, weights);
-    sums.weight += w;
-    sums.momentum += w * u[j];
-  }
-  return sums;
-}
-
-template <int D>
-SpinSums<D> spin_sums(const RigidBody<D>& body, const ParticleSet<D>& particles, const std::vector<Vec<D>>& u,
-                      Vec<D> U, RigidWeights weights, const Domain<D>& domain) {
-  SpinSums<D> sums;
-  for (const auto j : body.members) {
-    const double w = weight_of(particles, j, weights);
-    const Vec<D> s = domain.separation(particles.position[j], body.state.centre);
-    sums.angular_momentum += w * moment(s, u[j] - U);
-    sums.inertia += w * inertia_at(s);
-  }
-  return sums;
-}
-
 template <int D>
 RigidMotion<D> reduce_to_rigid(const RigidBody<D>& body, const ParticleSet<D>& particles,
                                const std::vector<Vec<D>>& u, RigidWeights weights, const Domain<D>& domain) {
@@ -67,8 +35,7 @@ template <int D>
 CentreSums<D> centre_sums(const RigidBody<D>& body, const ParticleSet<D>& particles, Vec<D> near,
                           const Domain<D>& domain) {
   CentreSums<D> sums;
-  for (auto j : body.members) sums.position += domain.nearest_image(particles.position[j], near);
-  sums.count = static_cast<double>(body.members.size());
+  centre_terms(body, particles, near, domain, [&](const CentreSums<D>& term) { sums += term; });
   return sums;
 }
 
@@ -95,10 +62,6 @@ void collect_members(const ParticleSet<D>& particles, std::vector<RigidBody<D>>&
 }
 
 #define ISPH_RIGID_BODY(D)                                                                                        \
-  template MomentumSums<D> momentum_sums(const RigidBody<D>&, const ParticleSet<D>&, const std::vector<Vec<D>>&,  \
-                                         RigidWeights);                                                           \
-  template SpinSums<D> spin_sums(const RigidBody<D>&, const ParticleSet<D>&, const std::vector<Vec<D>>&, Vec<D>,  \
-                                 RigidWeights, const Domain<D>&);                                                 \
   template RigidMotion<D> reduce_to_rigid(const RigidBody<D>&, const ParticleSet<D>&, const std::vector<Vec<D>>&, \
                                           RigidWeights, const Domain<D>&);                                        \
   template void assign_rigid(const RigidBody<D>&, const ParticleSet<D>&, RigidMotion<D>, std::vector<Vec<D>>&,    \

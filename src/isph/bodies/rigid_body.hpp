@@ -40,8 +40,48 @@ struct SpinSums {  // Eq. (10): L = sum w s x (u - U) and I = sum w I(s)
   Inertia<D> inertia{};
 };
 template <int D>
+MomentumSums<D>& operator+=(MomentumSums<D>& a, const MomentumSums<D>& b) {
+  a.weight += b.weight;
+  a.momentum += b.momentum;
+  return a;
+}
+template <int D>
+SpinSums<D>& operator+=(SpinSums<D>& a, const SpinSums<D>& b) {
+  a.angular_momentum += b.angular_momentum;
+  a.inertia += b.inertia;
+  return a;
+}
+// m_j = rho_j V_j, or 1 (numerics.rigid_weights).
+template <int D>
+double rigid_weight(const ParticleSet<D>& p, std::int32_t j, RigidWeights weights) {
+  return weights == RigidWeights::mass ? p.density[j] / p.number_density[j] : 1.0;
+}
+// Each term of the sums, one per particle of the body a process holds, given to add(term) in member order:
+// summed as they come on one process, by reproducible sums over the ranks (core/reproducible_sum.hpp).
+template <int D, class Add>
+void momentum_terms(const RigidBody<D>& body, const ParticleSet<D>& particles, const std::vector<Vec<D>>& u,
+                    RigidWeights weights, Add&& add) {
+  for (const auto j : body.members) {
+    const double w = rigid_weight(particles, j, weights);
+    add(MomentumSums<D>{w, w * u[j]});
+  }
+}
+template <int D, class Add>
+void spin_terms(const RigidBody<D>& body, const ParticleSet<D>& particles, const std::vector<Vec<D>>& u, Vec<D> U,
+                RigidWeights weights, const Domain<D>& domain, Add&& add) {
+  for (const auto j : body.members) {
+    const double w = rigid_weight(particles, j, weights);
+    const Vec<D> s = domain.separation(particles.position[j], body.state.centre);
+    add(SpinSums<D>{w * moment(s, u[j] - U), w * inertia_at(s)});
+  }
+}
+template <int D>
 MomentumSums<D> momentum_sums(const RigidBody<D>& body, const ParticleSet<D>& particles,
-                              const std::vector<Vec<D>>& u, RigidWeights weights);
+                              const std::vector<Vec<D>>& u, RigidWeights weights) {
+  MomentumSums<D> sums;
+  momentum_terms(body, particles, u, weights, [&](const MomentumSums<D>& term) { sums += term; });
+  return sums;
+}
 // Eq. (9): U = sum w u / sum w; none where no particle weighs.
 template <int D>
 Vec<D> mean_velocity(const MomentumSums<D>& m) {
@@ -49,7 +89,11 @@ Vec<D> mean_velocity(const MomentumSums<D>& m) {
 }
 template <int D>
 SpinSums<D> spin_sums(const RigidBody<D>& body, const ParticleSet<D>& particles, const std::vector<Vec<D>>& u,
-                      Vec<D> U, RigidWeights weights, const Domain<D>& domain = {});
+                      Vec<D> U, RigidWeights weights, const Domain<D>& domain = {}) {
+  SpinSums<D> sums;
+  spin_terms(body, particles, u, U, weights, domain, [&](const SpinSums<D>& term) { sums += term; });
+  return sums;
+}
 // Eq. (9)-(10) from the whole body's sums.
 template <int D>
 RigidMotion<D> rigid_motion(const MomentumSums<D>& m, const SpinSums<D>& s) {
@@ -69,15 +113,19 @@ RigidMotion<D> project_rigid(const RigidBody<D>& body, const ParticleSet<D>& par
 
 // The load of accelerations a_j on the body's particles: F = sum m_j a_j, T = sum m_j s_j x a_j about its
 // centre, with m_j = rho_j / psi_j.
+template <int D, class Acceleration, class Add>
+void load_terms(const RigidBody<D>& body, const ParticleSet<D>& particles, const Domain<D>& domain,
+                Acceleration&& a, Add&& add) {
+  for (const auto j : body.members) {
+    const Vec<D> f = (particles.density[j] / particles.number_density[j]) * a(j);
+    add(FluidLoad<D>{f, moment(domain.separation(particles.position[j], body.state.centre), f)});
+  }
+}
 template <int D, class Acceleration>
 FluidLoad<D> load_of(const RigidBody<D>& body, const ParticleSet<D>& particles, const Domain<D>& domain,
                      Acceleration&& a) {
   FluidLoad<D> load;
-  for (const auto j : body.members) {
-    const Vec<D> f = (particles.density[j] / particles.number_density[j]) * a(j);
-    load.force += f;
-    load.torque += moment(domain.separation(particles.position[j], body.state.centre), f);
-  }
+  load_terms(body, particles, domain, a, [&](const FluidLoad<D>& term) { load += term; });
   return load;
 }
 
@@ -116,6 +164,17 @@ struct CentreSums {
   Vec<D> position;  // sum of the unwrapped positions
   double count = 0.0;
 };
+template <int D>
+CentreSums<D>& operator+=(CentreSums<D>& a, const CentreSums<D>& b) {
+  a.position += b.position;
+  a.count += b.count;
+  return a;
+}
+template <int D, class Add>
+void centre_terms(const RigidBody<D>& body, const ParticleSet<D>& particles, Vec<D> near, const Domain<D>& domain,
+                  Add&& add) {
+  for (auto j : body.members) add(CentreSums<D>{domain.nearest_image(particles.position[j], near), 1.0});
+}
 template <int D>
 CentreSums<D> centre_sums(const RigidBody<D>& body, const ParticleSet<D>& particles, Vec<D> near,
                           const Domain<D>& domain);

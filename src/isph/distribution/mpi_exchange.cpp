@@ -91,14 +91,14 @@ std::pair<double, double> MpiExchange<D>::halo_copies_range() const {
 }
 
 template <int D>
-void MpiExchange<D>::sum_in_rank_order(std::span<double> values) const {
+void MpiExchange<D>::sum_in_place(std::span<Int128> values) const {
   const auto n = values.size();
-  gathered_.resize(n * static_cast<std::size_t>(ranks_));
-  MPI_Allgather(values.data(), static_cast<int>(n), MPI_DOUBLE, gathered_.data(), static_cast<int>(n),
-                MPI_DOUBLE, comm_);
+  gathered_integers_.resize(n * static_cast<std::size_t>(ranks_));
+  const int bytes = static_cast<int>(n * sizeof(Int128));
+  MPI_Allgather(values.data(), bytes, MPI_BYTE, gathered_integers_.data(), bytes, MPI_BYTE, comm_);
   for (std::size_t k = 0; k < n; ++k) {
-    double sum = gathered_[k];
-    for (std::size_t r = 1; r < static_cast<std::size_t>(ranks_); ++r) sum += gathered_[r * n + k];
+    Int128 sum = 0;
+    for (std::size_t r = 0; r < static_cast<std::size_t>(ranks_); ++r) sum += gathered_integers_[r * n + k];
     values[k] = sum;
   }
 }

@@ -50,7 +50,10 @@ class MpiExchange final : public RankExchange<D> {
   double sum(double local) const override { return reduce(local, MPI_SUM); }
   double max(double local) const override { return reduce(local, MPI_MAX); }
   double min(double local) const override { return reduce(local, MPI_MIN); }
-  void sum_in_rank_order(std::span<double> values) const override;
+  void max_in_place(std::span<double> values) const override {
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MAX, comm_);
+  }
+  void sum_in_place(std::span<Int128> values) const override;
 
   // How many times the particles were partitioned anew (the first included).
   int partitions() const { return partitions_; }
@@ -79,7 +82,7 @@ class MpiExchange final : public RankExchange<D> {
   ExchangeTimes times_;
   double copies_ = 0.0;  // the halo's copies, summed over its builds
   int builds_ = 0;
-  mutable std::vector<double> gathered_;  // sum_in_rank_order's: every rank's values, rank after rank
+  mutable std::vector<Int128> gathered_integers_;  // sum_in_place's
 };
 
 }  // namespace isph

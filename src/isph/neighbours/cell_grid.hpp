@@ -18,6 +18,16 @@ class CellGrid {
   // on each side, so finer cells test fewer candidates per particle.
   void reset(Vec<D> lo, Vec<D> hi, double search_radius, int subdivisions = 1);
   void bin(const std::vector<Vec<D>>& points);
+  // As bin, each cell's points then in the order of before(a, b) (a strict weak order on point indices)
+  // rather than their indices': a distributed run's cells so hold their points in an order that does not
+  // depend on how the particles are dealt out to the ranks.
+  template <class Before>
+  void bin(const std::vector<Vec<D>>& points, Before&& before) {
+    bin(points);
+    for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c)
+      std::sort(sorted_.begin() + cell_start_[c], sorted_.begin() + cell_start_[c + 1], before);
+    for (std::size_t k = 0; k < sorted_.size(); ++k) sorted_position_[k] = points[sorted_[k]];
+  }
 
   // The number of cells along axis k, and the cell of p along it.
   int cells(int k) const { return n_[k]; }

@@ -11,12 +11,22 @@ namespace isph {
 
 template <int D>
 void NeighbourList<D>::build(const Points<D>& points, const Kernel<D>& kernel, CellGrid<D>& grid,
-                             std::size_t rows) {
+                             std::size_t rows, const std::vector<std::int64_t>* point_id) {
   const std::size_t n = std::min(rows, points.n_real);
   const auto& x = points.position;
   const double support = kernel.support();
   const double support2 = support * support;
-  grid.bin(x);
+  if (point_id) {
+    const std::vector<std::int64_t>& id = *point_id;
+    grid.bin(x, [&](std::int32_t a, std::int32_t b) {
+      if (id[a] != id[b]) return id[a] < id[b];
+      for (int k = 0; k < D; ++k)
+        if (x[a][k] != x[b][k]) return x[a][k] < x[b][k];
+      return false;
+    });
+  } else {
+    grid.bin(x);
+  }
 
   // The candidates of row i are the slots of the grid's runs around x_i, in order; the points' positions in
   // slot order (rather than through the slots' indices) let the distance tests stream through memory.

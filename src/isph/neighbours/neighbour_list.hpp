@@ -55,9 +55,13 @@ struct NeighbourList {
   std::size_t pairs() const { return index.size(); }
 
   // Rebuild the rows of the first `rows` real points of `points` (all of them by default; a rank's own
-  // particles where the others are its halo's copies); `grid` is re-binned over all points.
+  // particles where the others are its halo's copies); `grid` is re-binned over all points. With
+  // `point_id` (a distributed run's: each point's particle id, an image's its parent's) a row's neighbours
+  // come in an order that does not depend on the partition: the grid's cells in order, and in a cell by id,
+  // then position (the images of one particle).
   static constexpr std::size_t all_real = static_cast<std::size_t>(-1);
-  void build(const Points<D>& points, const Kernel<D>& kernel, CellGrid<D>& grid, std::size_t rows = all_real);
+  void build(const Points<D>& points, const Kernel<D>& kernel, CellGrid<D>& grid, std::size_t rows = all_real,
+             const std::vector<std::int64_t>* point_id = nullptr);
 
  private:
   std::vector<std::int32_t> count_;

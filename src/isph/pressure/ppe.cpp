@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "isph/core/parallel.hpp"
+#include "isph/core/reproducible_sum.hpp"
 #include "isph/core/storage.hpp"
 #include "isph/particles/particle_set.hpp"
 
@@ -51,9 +52,9 @@ double pressure_source(const Neighbourhood<D>& nb, const Correction<D>& c, const
       if (relaxation.phase && (*relaxation.phase)[i] != fluid_phase) return;
       rhs[i] -= relaxation.alpha * (1.0 - nb.psi[i] / relaxation.psi_0) / (dt * relaxation.time);
     });
-  const double volume = sum_over_ranks(ranks, sum_over(n, [&](std::size_t i) { return 1.0 / nb.psi[i]; }));
+  const double volume = sum_over_particles(ranks, n, [&](std::size_t i) { return 1.0 / nb.psi[i]; });
   const double mean =
-      sum_over_ranks(ranks, sum_over(n, [&](std::size_t i) { return rhs[i] / nb.psi[i]; })) / volume;
+      sum_over_particles(ranks, n, [&](std::size_t i) { return rhs[i] / nb.psi[i]; }) / volume;
   for_each_particle(n, [&](std::size_t i) { rhs[i] -= mean; });
   if (pinned >= 0) rhs[pinned] = 0.0;
   return divergence_max;

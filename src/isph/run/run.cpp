@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "isph/cases/case_file.hpp"
+#include "isph/core/reproducible_sum.hpp"
 #include "isph/core/errors.hpp"
 #include "isph/core/stop_request.hpp"
 #include "isph/core/timer.hpp"
@@ -283,8 +284,10 @@ class RunLoop {
     // so that writing output never changes the solution.
     auto& p = sim_->particles().pressure;
     kept_pressure_.assign(p.begin(), p.end());
-    const double mean = sum_over_ranks(sim_->ranks(), std::accumulate(p.begin(), p.end(), 0.0)) /
-                        sum_over_ranks(sim_->ranks(), static_cast<double>(p.size()));
+    const double total = sim_->ranks()  // over the ranks the same whatever the partition
+                             ? sum_over_particles(sim_->ranks(), p.size(), [&](std::size_t i) { return p[i]; })
+                             : std::accumulate(p.begin(), p.end(), 0.0);
+    const double mean = total / sum_over_ranks(sim_->ranks(), static_cast<double>(p.size()));
     for (double& v : p) v -= mean;
     snapshots_->write(sim_->particles(), sim_->time());
     p.swap(kept_pressure_);

@@ -19,6 +19,17 @@ bool is_zero(Vec<D> v) {
   return zero;
 }
 
+// A sum with the count of its terms (a mean's).
+struct CountedSum {
+  double sum = 0.0;
+  double count = 0.0;
+  CountedSum& operator+=(const CountedSum& t) {
+    sum += t.sum;
+    count += t.count;
+    return *this;
+  }
+};
+
 }  // namespace
 
 template <int D>
@@ -31,9 +42,9 @@ void BodySystem<D>::set_up(State<D>& state, bool resumed) {
   isph::collect_members(particles, state.bodies);
   // A new run's bodies: the centre of each one's particles, over the ranks that hold them.
   std::vector<CentreSums<D>> centres(resumed ? 0 : state.bodies.size());
-  for (std::size_t b = 0; b < centres.size(); ++b)
-    centres[b] = centre_sums(state.bodies[b], particles, model_.bodies[b].center, model_.domain);
-  sum_in_rank_order(ranks_, centres);
+  sum_over_members(centres, [&](std::size_t b, auto&& add) {
+    centre_terms(state.bodies[b], particles, model_.bodies[b].center, model_.domain, add);
+  });
   for (std::size_t b = 0; b < state.bodies.size(); ++b) {
     auto& body = state.bodies[b];
     if (sum_over_ranks(ranks_, static_cast<double>(body.members.size())) == 0.0)
@@ -75,18 +86,15 @@ void BodySystem<D>::project(State<D>& state, std::vector<Vec<D>>& u, bool keep_s
   const std::size_t n = state.bodies.size();
   const auto weights = model_.numerics.rigid_weights;
   auto free = [&](std::size_t b) { return !model_.bodies[b].held(); };
-  momentum_.assign(n, {});
-  spin_.assign(n, {});
-  for_each_body(n, [&](std::size_t b) {
-    if (free(b)) momentum_[b] = momentum_sums(state.bodies[b], state.particles, u, weights);
+  momentum_.resize(n);
+  spin_.resize(n);
+  sum_over_members(momentum_, [&](std::size_t b, auto&& add) {
+    if (free(b)) momentum_terms(state.bodies[b], state.particles, u, weights, add);
   });
-  sum_in_rank_order(ranks_, momentum_);
-  for_each_body(n, [&](std::size_t b) {
+  sum_over_members(spin_, [&](std::size_t b, auto&& add) {
     if (free(b))
-      spin_[b] =
-          spin_sums(state.bodies[b], state.particles, u, mean_velocity(momentum_[b]), weights, model_.domain);
+      spin_terms(state.bodies[b], state.particles, u, mean_velocity(momentum_[b]), weights, model_.domain, add);
   });
-  sum_in_rank_order(ranks_, spin_);
   for_each_body(n, [&](std::size_t b) {
     auto& body = state.bodies[b];
     const RigidMotion<D> m = free(b) ? rigid_motion(momentum_[b], spin_[b]) : held_[b].at(t);
@@ -118,8 +126,9 @@ void BodySystem<D>::add_pressure_loads(const State<D>& state, const std::vector<
                                        const std::vector<Vec<D>>& u_star, double dt) {
   gather_loads(
       state.bodies.size(),
-      [&](std::size_t b) {
-        return momentum_rate(state.bodies[b], state.particles, u, u_star, dt, model_.domain);
+      [&](std::size_t b, auto&& add) {  // the momentum rate of the correction (bodies/rigid_body.hpp)
+        load_terms(state.bodies[b], state.particles, model_.domain,
+                   [&](std::int32_t j) { return (1.0 / dt) * (u[j] - u_star[j]); }, add);
       },
       true);
 }
@@ -150,10 +159,11 @@ void BodySystem<D>::move(State<D>& state, double dt) {
 
 template <int D>
 FluidLoad<D> BodySystem<D>::body_force_load(const State<D>& state, std::size_t b) const {
-  std::vector<FluidLoad<D>> load{
-      load_of(state.bodies[b], state.particles, model_.domain,
-              [&](std::int32_t j) { return model_.forcing.acceleration(state.particles.density[j]); })};
-  sum_in_rank_order(ranks_, load);
+  std::vector<FluidLoad<D>> load(1);
+  sum_over_members(load, [&](std::size_t, auto&& add) {
+    load_terms(state.bodies[b], state.particles, model_.domain,
+               [&](std::int32_t j) { return model_.forcing.acceleration(state.particles.density[j]); }, add);
+  });
   return load[0];
 }
 
@@ -162,13 +172,14 @@ double BodySystem<D>::driving_force(const State<D>& state, std::size_t b) const 
   const auto& members = state.bodies[b].members;
   const Vec<D> g = model_.forcing.gravity;
   const double g_norm = norm(g);
-  std::vector<std::array<double, 2>> sums{{0.0, static_cast<double>(members.size())}};  // sum, count
-  for (auto j : members) {
-    const Vec<D> f = model_.forcing.acceleration(state.particles.density[j]);
-    sums[0][0] += g_norm > 0.0 ? dot(f, g) / g_norm : norm(f);
-  }
-  sum_in_rank_order(ranks_, sums);
-  return sums[0][1] > 0.0 ? sums[0][0] / sums[0][1] : 0.0;
+  std::vector<CountedSum> sums(1);  // the sum and the count
+  sum_over_members(sums, [&](std::size_t, auto&& add) {
+    for (auto j : members) {
+      const Vec<D> f = model_.forcing.acceleration(state.particles.density[j]);
+      add(CountedSum{g_norm > 0.0 ? dot(f, g) / g_norm : norm(f), 1.0});
+    }
+  });
+  return sums[0].count > 0.0 ? sums[0].sum / sums[0].count : 0.0;
 }
 
 template class BodySystem<2>;

@@ -10,6 +10,7 @@
 #include "isph/bodies/body_motion.hpp"
 #include "isph/bodies/rigid_body.hpp"
 #include "isph/core/over_ranks.hpp"
+#include "isph/core/reproducible_sum.hpp"
 #include "isph/model/model.hpp"
 #include "isph/output/records.hpp"
 #include "isph/stepping/body_contact.hpp"
@@ -26,11 +27,10 @@ class BodySystem {
   // Takes the bodies of `state` onto its particles: members, the reference shape (a new run: not `resumed`),
   // held motions, shapes and contact partners. InputError where a body holds no particle (on any rank).
   void set_up(State<D>& state, bool resumed);
-  // A distributed run's rank, once it keeps its share of the particles (a new run's bodies are set up on the
-  // whole layout, which every rank made alike; a resumed run's on the share): from then on a body's members
-  // are its particles this rank owns, and every sum
-  // over them is taken over the ranks, in rank order, so that each rank holds the same body states bit for
-  // bit (docs/decisions.md, "Particles over MPI ranks").
+  // A distributed run's rank, once it keeps its share of the particles (before set_up): from then on a
+  // body's members are its particles this rank owns, and every sum over them is taken over the ranks by
+  // reproducible sums (core/reproducible_sum.hpp), so that each rank holds the same body states bit for bit,
+  // whatever the partition (docs/decisions.md, "Particles over MPI ranks").
   void share(State<D>& state, const OverRanks* ranks) {
     ranks_ = ranks;
     collect_members(state);
@@ -79,9 +79,14 @@ class BodySystem {
  private:
   template <class Acceleration>
   void viscous_loads(const State<D>& state, Acceleration&& a, bool add);
-  // Each body's load `of(b)` over its particles here, summed over the ranks; `add` to loads_, or set.
-  template <class Load>
-  void gather_loads(std::size_t bodies, Load&& of, bool add);
+  // Each body's load over its particles, visit(b, add) giving body b's terms (sum_over_members); `add` to
+  // loads_, or set.
+  template <class Visit>
+  void gather_loads(std::size_t bodies, Visit&& visit, bool add);
+  // sums[b] = the sum of the terms visit(b, add) gives add: as they come on one process (bit for bit the
+  // sums of before), over the ranks by reproducible sums.
+  template <class Sums, class Visit>
+  void sum_over_members(std::vector<Sums>& sums, Visit&& visit) const;
 
   const Model<D>& model_;
   const OverRanks* ranks_ = nullptr;  // the other ranks of a distributed run, or none
@@ -99,11 +104,24 @@ class BodySystem {
 };
 
 template <int D>
-template <class Load>
-void BodySystem<D>::gather_loads(std::size_t bodies, Load&& of, bool add) {
+template <class Sums, class Visit>
+void BodySystem<D>::sum_over_members(std::vector<Sums>& sums, Visit&& visit) const {
+  if (ranks_) {
+    reproducible_sums(*ranks_, sums, visit);
+    return;
+  }
+  for_each_body(sums.size(), [&](std::size_t b) {
+    Sums sum{};
+    visit(b, [&](const Sums& term) { sum += term; });
+    sums[b] = sum;
+  });
+}
+
+template <int D>
+template <class Visit>
+void BodySystem<D>::gather_loads(std::size_t bodies, Visit&& visit, bool add) {
   partial_loads_.resize(bodies);
-  for_each_body(bodies, [&](std::size_t b) { partial_loads_[b] = of(b); });
-  sum_in_rank_order(ranks_, partial_loads_);
+  sum_over_members(partial_loads_, visit);
   for (std::size_t b = 0; b < bodies; ++b)
     loads_[b] = add ? loads_[b] + partial_loads_[b] : partial_loads_[b];
 }
@@ -113,7 +131,10 @@ template <class Acceleration>
 void BodySystem<D>::viscous_loads(const State<D>& state, Acceleration&& a, bool add) {
   gather_loads(
       state.bodies.size(),
-      [&](std::size_t b) { return load_of(state.bodies[b], state.particles, model_.domain, a); }, add);
+      [&](std::size_t b, auto&& add_term) {
+        load_terms(state.bodies[b], state.particles, model_.domain, a, add_term);
+      },
+      add);
 }
 
 }  // namespace isph

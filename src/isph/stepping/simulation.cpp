@@ -8,6 +8,7 @@
 #include "isph/core/errors.hpp"
 #include "isph/core/expression.hpp"
 #include "isph/core/parallel.hpp"
+#include "isph/core/reproducible_sum.hpp"
 #include "isph/core/step_progress.hpp"
 #include "isph/core/timer.hpp"
 #include "isph/operators/viscous.hpp"
@@ -236,7 +237,11 @@ void Simulation<D>::find_neighbours() {
   else  // a distributed run's own particles and copies, their count new each step
     points_.reset(x);
   walls_->add_images(points_, kernel_.support());
-  neighbours_.build(points_, kernel_, grid_, own());
+  if (ranks_) {  // the rows in an order of the particles' ids, whatever the partition
+    point_id_.resize(points_.size());
+    for (std::size_t j = 0; j < points_.size(); ++j) point_id_[j] = state_.particles.id[points_.parent[j]];
+  }
+  neighbours_.build(points_, kernel_, grid_, own(), ranks_ ? &point_id_ : nullptr);
   viscous_.find_wall_band(neighbourhood());
 }
 
@@ -524,9 +529,9 @@ StepRecord<D> Simulation<D>::advance() {
   record.ppe_iterations = solve.iterations;
   record.ppe_residual = solve.residual;
   record.psi_min = min_over_ranks(ranks, min_over(n, [&](std::size_t i) { return particles.number_density[i]; }));
-  record.kinetic_energy = sum_over_ranks(ranks, sum_over(n, [&](std::size_t i) {
+  record.kinetic_energy = sum_over_particles(ranks, n, [&](std::size_t i) {
     return 0.5 * particles.density[i] * norm2(particles.velocity[i]) / particles.number_density[i];
-  }));
+  });
   for (const auto& b : state_.bodies) record.bodies.push_back(b.state);
   record.loads = bodies_.loads();
   record.contacts = bodies_.contact_report().active;

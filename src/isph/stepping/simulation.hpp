@@ -140,6 +140,7 @@ class Simulation {
   Vector rhs_, p_;
   std::vector<double> pressure_increment_;  // the PPE's unknown with the incremental projection
   std::vector<std::int32_t> order_;
+  std::vector<std::int64_t> point_id_;  // a distributed run's: the particle id of each point (neighbour order)
   std::vector<double> scratch_scalar_;
   std::vector<Vec<D>> scratch_vector_;
   std::vector<std::int32_t> scratch_int_;
