@@ -290,15 +290,13 @@ TEST(DistributedRun, TwoSpheresIn3dWithTheImplicitViscousStep) {
                               10});
 }
 
-TEST(DistributedRun, TheViscousAmgPreconditionerIsRefusedWithTheReason) {
-  const Model<2> model =
-      model_of<2>({"verification/jeffery", {"numerics.viscous_preconditioner=\"amg\""}, 0});
-  try {
-    Simulation<2> part(model, std::make_unique<MpiExchange<2>>(MPI_COMM_WORLD, model.domain));
-    ADD_FAILURE() << "the viscous AMG preconditioner ran on several ranks";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("numerics.viscous_preconditioner"), std::string::npos) << e.what();
-  }
+// C300's disk with the implicit step preconditioned by one BoomerAMG V-cycle over all ranks' rows.
+TEST(DistributedRun, SettlingDiskWithTheImplicitStepsAmgOverTheRanks) {
+  expect_rank_independent<2>({"paper/C300",
+                              {"numerics.resolution=8", "numerics.reorder_interval=5", "domain.width=4",
+                               "domain.height=6", "bodies.0.diameter=2.2", "bodies.0.center=[2.0, 3.2]",
+                               "numerics.viscous_preconditioner=\"amg\""},
+                              30});
 }
 
 }  // namespace

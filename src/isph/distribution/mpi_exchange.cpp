@@ -28,6 +28,14 @@ MpiExchange<D>::MpiExchange(MPI_Comm comm, const Domain<D>& domain, PartitionMet
     : comm_(comm), domain_(domain), partitioner_(comm, method) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &ranks_);
+  // hypre's messages within a solve must not meet the halo's, which the implicit step's products send
+  // between its preconditioner's V-cycles: the solvers talk on a communicator of their own.
+  MPI_Comm_dup(comm_, &solver_comm_);
+}
+
+template <int D>
+MpiExchange<D>::~MpiExchange() {
+  if (!mpi_finalised()) MPI_Comm_free(&solver_comm_);
 }
 
 template <int D>
@@ -72,7 +80,7 @@ std::unique_ptr<LinearSolver> MpiExchange<D>::pressure_solver(const Numerics& nu
   if (numerics.ppe_solver != LinearSolverKind::bicgstab_amg)
     throw InputError(
         "numerics.ppe_solver: a run on several MPI ranks solves the pressure with hypre (\"bicgstab-amg\")");
-  return make_distributed_hypre_solver(comm_, rows_, numerics.ppe_tolerance, numerics.ppe_max_iterations,
+  return make_distributed_hypre_solver(solver_comm_, rows_, numerics.ppe_tolerance, numerics.ppe_max_iterations,
                                        numerics.ppe_amg_reuse, numerics.ppe_smoother);
 }
 

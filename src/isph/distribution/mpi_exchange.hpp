@@ -25,6 +25,9 @@ template <int D>
 class MpiExchange final : public RankExchange<D> {
  public:
   MpiExchange(MPI_Comm comm, const Domain<D>& domain, PartitionMethod method = PartitionMethod::rcb);
+  ~MpiExchange() override;
+  MpiExchange(const MpiExchange&) = delete;
+  MpiExchange& operator=(const MpiExchange&) = delete;
 
   void keep_share(const ParticleSet<D>& particles) override { owned_ = particles.size(); }
   bool gather_own(ParticleSet<D>& particles, bool regroup) override;
@@ -42,7 +45,10 @@ class MpiExchange final : public RankExchange<D> {
   const ExchangeTimes& times() const override { return times_; }
   std::unique_ptr<LinearSolver> pressure_solver(const Numerics& numerics) override;
   std::unique_ptr<OperatorBiCGSTAB> operator_solver(double tolerance, int max_iterations) override {
-    return make_distributed_operator_bicgstab(comm_, tolerance, max_iterations);
+    return make_distributed_operator_bicgstab(solver_comm_, tolerance, max_iterations);
+  }
+  std::unique_ptr<AmgPreconditioner> viscous_amg() override {
+    return make_distributed_amg_preconditioner(solver_comm_, rows_, D);
   }
   std::pair<std::size_t, std::size_t> owned_range() const override;
   std::pair<double, double> halo_copies_range() const override;
@@ -70,6 +76,7 @@ class MpiExchange final : public RankExchange<D> {
   }
 
   MPI_Comm comm_;
+  MPI_Comm solver_comm_ = MPI_COMM_NULL;  // the linear solvers' (hypre's), a duplicate of comm_
   int rank_ = 0, ranks_ = 1;
   Domain<D> domain_;
   Partitioner<D> partitioner_;

@@ -5,6 +5,7 @@
 #include "isph/core/errors.hpp"
 
 #ifdef ISPH_HAVE_HYPRE
+#include "isph/pressure/hypre_solver.hpp"
 #include "isph/pressure/hypre_system.hpp"
 #endif
 
@@ -12,37 +13,81 @@ namespace isph {
 
 #ifdef ISPH_HAVE_HYPRE
 
-AmgPreconditioner::AmgPreconditioner() = default;
-AmgPreconditioner::~AmgPreconditioner() = default;
+namespace {
 
-void AmgPreconditioner::build(const CsrMatrix& A) {
-  const int n = A.rows();
-  if (!system_ || n != size_) {
-    system_.reset();
-    system_ = std::make_unique<HypreSystem>(MPI_COMM_SELF, n, 0, n);
-    size_ = n;
+// The rows' block over the ranks: on one process all of them, hypre reading the columns in place; over the
+// ranks of `comm` the rank's, its columns renumbered by `rows` (the unknown m of particle p is column
+// components p + m, globally components row(p) + m).
+class HypreAmg final : public AmgPreconditioner {
+ public:
+  HypreAmg() = default;
+  HypreAmg(MPI_Comm comm, const GlobalRows& rows, int components)
+      : comm_(comm), rows_(&rows), components_(components) {}
+
+  void build(const CsrMatrix& A) override {
+    const int n = A.rows();
+    const RowShape shape = rows_ ? RowShape{components_ * rows_->total, components_ * rows_->first, n}
+                                 : RowShape{n, 0, n};
+    if (!system_ || shape.total != shape_.total || shape.first != shape_.first || shape.count != shape_.count) {
+      system_.reset();
+      system_ = std::make_unique<HypreSystem>(comm_, shape.total, shape.first, shape.count);
+      shape_ = shape;
+    }
+    const std::int32_t* column = A.column.data();
+    if (rows_) {  // the local columns as global ones
+      global_column_.resize(A.column.size());
+      for (std::size_t k = 0; k < global_column_.size(); ++k) {
+        const std::int32_t p = A.column[k] / components_, m = A.column[k] % components_;
+        global_column_[k] = components_ * rows_->of_particle[static_cast<std::size_t>(p)] + m;
+      }
+      column = global_column_.data();
+    }
+    system_->set_rows({A.row_start.data(), column, A.value.data()});
+    system_->rebuild_hierarchy(0.0, 1, AmgSmoother::symmetric_gauss_seidel);
   }
-  system_->set_rows({A.row_start.data(), A.column.data(), A.value.data()});
-  system_->rebuild_hierarchy(0.0, 1, AmgSmoother::symmetric_gauss_seidel);
-}
 
-void AmgPreconditioner::apply(const double* r, double* z) {
-  std::copy_n(r, size_, system_->b());
-  system_->precondition();
-  std::copy_n(system_->x(), size_, z);
+  void apply(const double* r, double* z) override {
+    std::copy_n(r, shape_.count, system_->b());
+    system_->precondition();
+    std::copy_n(system_->x(), shape_.count, z);
+  }
+
+ private:
+  struct RowShape {
+    int total = 0, first = 0, count = 0;
+  };
+  MPI_Comm comm_ = MPI_COMM_SELF;
+  const GlobalRows* rows_ = nullptr;  // a distributed run's numbering (its exchange's), or none
+  int components_ = 1;
+  RowShape shape_;
+  std::vector<std::int32_t> global_column_;
+  std::unique_ptr<HypreSystem> system_;
+};
+
+}  // namespace
+
+std::unique_ptr<AmgPreconditioner> make_amg_preconditioner() { return std::make_unique<HypreAmg>(); }
+
+std::unique_ptr<AmgPreconditioner> make_distributed_amg_preconditioner(MPI_Comm comm, const GlobalRows& rows,
+                                                                       int components) {
+  return std::make_unique<HypreAmg>(comm, rows, components);
 }
 
 #else
 
-// Without hypre the class exists so that callers compile; building it is refused.
-class HypreSystem {};
-AmgPreconditioner::AmgPreconditioner() = default;
-AmgPreconditioner::~AmgPreconditioner() = default;
-void AmgPreconditioner::build(const CsrMatrix&) {
-  throw InputError("numerics.viscous_preconditioner = \"amg\" needs hypre, and isph was built without it: "
-                   "choose \"jacobi\"");
-}
-void AmgPreconditioner::apply(const double*, double*) {}
+namespace {
+// Without hypre the preconditioner exists so that callers compile; building it is refused.
+class NoAmg final : public AmgPreconditioner {
+ public:
+  void build(const CsrMatrix&) override {
+    throw InputError("numerics.viscous_preconditioner = \"amg\" needs hypre, and isph was built without it: "
+                     "choose \"jacobi\"");
+  }
+  void apply(const double*, double*) override {}
+};
+}  // namespace
+
+std::unique_ptr<AmgPreconditioner> make_amg_preconditioner() { return std::make_unique<NoAmg>(); }
 
 #endif
 

@@ -1,6 +1,7 @@
 #pragma once
 #include <memory>
 
+#include "isph/pressure/amg_preconditioner.hpp"
 #include "isph/pressure/linear_solver.hpp"
 #include "isph/pressure/operator_bicgstab.hpp"
 
@@ -27,6 +28,10 @@ std::unique_ptr<LinearSolver> make_distributed_hypre_solver(MPI_Comm comm, const
 // the operator's and the preconditioner's action on its own unknowns.
 std::unique_ptr<OperatorBiCGSTAB> make_distributed_operator_bicgstab(MPI_Comm comm, double tolerance,
                                                                      int max_iterations);
+// One BoomerAMG V-cycle over the ranks of `comm` (amg_preconditioner.hpp): each rank gives its own particles'
+// rows, `components` unknowns a particle, with columns in its local numbering, which `rows` renumbers.
+std::unique_ptr<AmgPreconditioner> make_distributed_amg_preconditioner(MPI_Comm comm, const GlobalRows& rows,
+                                                                       int components);
 #endif
 
 }  // namespace isph

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <stdexcept>
+#include <string>
 
 #if defined(__SANITIZE_ADDRESS__)
 #include <sanitizer/lsan_interface.h>
@@ -37,6 +39,18 @@ void ensure_mpi() {
     return true;
   }();
   (void)ready;
+}
+
+RankBlock rank_block(MPI_Comm comm, long long count, const char* what) {
+  RankBlock block{0, count, 0};
+  MPI_Exscan(&count, &block.first, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  MPI_Allreduce(&count, &block.total, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank == 0) block.first = 0;  // MPI_Exscan leaves rank 0's result undefined
+  if (block.total > INT32_MAX)
+    throw std::runtime_error(std::string(what) + " has more than 2^31 - 1 unknowns over all ranks");
+  return block;
 }
 
 HYPRE_Solver make_amg_preconditioner(AmgSmoother smoother) {

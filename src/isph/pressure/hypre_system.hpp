@@ -23,6 +23,13 @@ bool mpi_finalised();
 // extended+i interpolation, the smoother named.
 HYPRE_Solver make_amg_preconditioner(AmgSmoother smoother);
 
+// A rank's block of unknowns among all ranks', in rank order: [first, first + count) of total. Collective;
+// std::runtime_error naming `what` past hypre's 32-bit global indices (Debian's HYPRE_BigInt).
+struct RankBlock {
+  long long first = 0, count = 0, total = 0;
+};
+RankBlock rank_block(MPI_Comm comm, long long count, const char* what);
+
 // Rows of a compressed-row matrix in global column indices, each with its diagonal first.
 struct RowBlock {
   const std::int32_t* row_start;  // count + 1 offsets into column and value

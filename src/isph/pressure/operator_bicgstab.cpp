@@ -6,7 +6,6 @@
 #ifdef ISPH_HAVE_HYPRE
 #include <_hypre_parcsr_ls.h>  // hypre's Krylov interface (krylov.h) and its ParVector functions
 
-#include <stdexcept>
 #include <vector>
 
 #include "isph/pressure/hypre_solver.hpp"
@@ -108,15 +107,7 @@ class HypreOperatorBiCGSTAB final : public OperatorBiCGSTAB {
 
   SolveReport solve(const Apply& A, const Apply& M, const Vector& b, Vector& x) override {
     // This rank's unknowns are [first, first + count) of all ranks' (hypre's partition of its vectors).
-    const long long count = b.size();
-    long long first = 0, total = 0;
-    MPI_Exscan(&count, &first, 1, MPI_LONG_LONG, MPI_SUM, comm_);
-    MPI_Allreduce(&count, &total, 1, MPI_LONG_LONG, MPI_SUM, comm_);
-    int rank = 0;
-    MPI_Comm_rank(comm_, &rank);
-    if (rank == 0) first = 0;  // MPI_Exscan leaves rank 0's result undefined
-    if (total > INT32_MAX)  // Debian's hypre is built with 32-bit global indices (HYPRE_BigInt)
-      throw std::runtime_error("the implicit viscous solve has more than 2^31 - 1 unknowns over all ranks");
+    const auto [first, count, total] = rank_block(comm_, b.size(), "the implicit viscous solve");
     // Its work vectors have the partition of the first solve: a new one where any rank's count changed.
     int changed = !solver_ || first != first_ || count != count_ ? 1 : 0;
     MPI_Allreduce(MPI_IN_PLACE, &changed, 1, MPI_INT, MPI_MAX, comm_);

@@ -155,7 +155,7 @@ void ImplicitViscosity<D>::prepare(const Neighbourhood<D>& nb, const Correction<
   rows_ = nb.list.rows();
   if (preconditioner_ == ViscousPreconditioner::amg) {
     pairwise_.assemble(nb, c, term, mu, scale);
-    amg_.build(pairwise_.A);
+    amg_->build(pairwise_.A);
     return;
   }
   inverse_diagonal_.resize(D * static_cast<Eigen::Index>(rows_));
@@ -189,7 +189,7 @@ ViscousSolveReport ImplicitViscosity<D>::solve(const Term& V, const std::vector<
   const auto size = static_cast<Eigen::Index>(D * n);
   const OperatorBiCGSTAB::Apply M = [&](const double* r, double* z) {
     if (preconditioner_ == ViscousPreconditioner::amg) {
-      amg_.apply(r, z);
+      amg_->apply(r, z);
       return;
     }
     Eigen::Map<Eigen::VectorXd> zv(z, size);

@@ -85,13 +85,16 @@ class ImplicitViscosity {
 
   // krylov: BiCGSTAB on this process or over the ranks, with the case's tolerance; stiff_threshold: s mu at
   // and above which a row is stiff (stiff-block), h^2 in a run; max_block: the most rows the stiff block
-  // takes (on each rank of a distributed run, whose block holds its own rows alone: block Jacobi over them).
+  // takes (on each rank of a distributed run, whose block holds its own rows alone: block Jacobi over them);
+  // amg: the V-cycle of the amg preconditioner, on this process or over the ranks.
   ImplicitViscosity(ViscousPreconditioner preconditioner, std::unique_ptr<OperatorBiCGSTAB> krylov,
-                    double stiff_threshold, std::size_t max_block)
+                    double stiff_threshold, std::size_t max_block,
+                    std::unique_ptr<AmgPreconditioner> amg = make_amg_preconditioner())
       : preconditioner_(preconditioner),
         krylov_(std::move(krylov)),
         stiff_threshold_(stiff_threshold),
-        max_block_(max_block) {}
+        max_block_(max_block),
+        amg_(std::move(amg)) {}
 
   // This step's preconditioner for the scales s_i (0 in a Dirichlet row), from the pairwise form with the
   // term's blending and eta; the unknowns are the neighbourhood's rows.
@@ -110,7 +113,7 @@ class ImplicitViscosity {
   std::vector<Vec<D>> in_, out_;  // V's argument and value, reused between products
   Eigen::VectorXd b_, x_, inverse_diagonal_;
   PairwiseStepMatrix<D> pairwise_;
-  AmgPreconditioner amg_;
+  std::unique_ptr<AmgPreconditioner> amg_;
   StiffBlock<D> stiff_;
 };
 

@@ -15,6 +15,7 @@
 #include "isph/model/numerics.hpp"
 #include "isph/output/records.hpp"
 #include "isph/particles/particle_set.hpp"
+#include "isph/pressure/amg_preconditioner.hpp"
 #include "isph/pressure/linear_solver.hpp"
 #include "isph/pressure/operator_bicgstab.hpp"
 
@@ -53,6 +54,9 @@ class RankExchange : public OverRanks {
   // BiCGSTAB over every rank's unknowns on an operator (the implicit viscous step's): a rank gives the
   // operator's action on its own particles' unknowns.
   virtual std::unique_ptr<OperatorBiCGSTAB> operator_solver(double tolerance, int max_iterations) = 0;
+  // One AMG V-cycle over every rank's rows of an assembled matrix of D unknowns a particle (the implicit
+  // step's pairwise I - s V), columns in the local numbering.
+  virtual std::unique_ptr<AmgPreconditioner> viscous_amg() = 0;
   // What the exchanges cost this rank so far (output/records.hpp).
   virtual const ExchangeTimes& times() const = 0;
   // The smallest and largest count of own particles over the ranks.

@@ -82,7 +82,7 @@ Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed, std::
     : model_(std::move(model)),
       ranks_(std::move(ranks)),
       walls_(std::make_unique<MirrorBox<D>>(model_.domain)),
-      solver_(ranks_ ? (refuse_what_is_not_distributed(), ranks_->pressure_solver(model_.numerics))
+      solver_(ranks_ ? ranks_->pressure_solver(model_.numerics)
                      : make_linear_solver(model_.numerics.ppe_solver, model_.numerics.ppe_tolerance,
                                           model_.numerics.ppe_max_iterations, model_.numerics.ppe_amg_reuse,
                                           model_.numerics.ppe_smoother, model_.output.checkpoints)),
@@ -95,7 +95,8 @@ Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed, std::
                                                            model_.numerics.viscous_max_iterations)
                                  : make_operator_bicgstab(model_.numerics.viscous_tolerance,
                                                           model_.numerics.viscous_max_iterations),
-                          model_.h() * model_.h(), static_cast<std::size_t>(model_.numerics.viscous_block_size)),
+                          model_.h() * model_.h(), static_cast<std::size_t>(model_.numerics.viscous_block_size),
+                          ranks_ ? ranks_->viscous_amg() : make_amg_preconditioner()),
       bodies_(model_) {
   if (colour_kernel_.support() > kernel_.support() + 1e-12)
     throw InputError("numerics.colour_kernel: its support must not exceed that of numerics.kernel");
@@ -165,16 +166,6 @@ void Simulation<D>::size_workspace() {
   if (rhs_.size() != rows) rhs_.setZero(rows);
   if (p_.size() != rows) p_.setZero(rows);
   if (model_.numerics.projection == Projection::incremental) pressure_increment_.resize(n);
-}
-
-template <int D>
-void Simulation<D>::refuse_what_is_not_distributed() const {
-  const auto& num = model_.numerics;
-  auto refuse = [](std::string_view what) {
-    throw InputError(fmt::format("{}: not yet on several MPI ranks; run this case without mpirun", what));
-  };
-  if (num.viscous_step == ViscousStep::backward_euler && num.viscous_preconditioner == ViscousPreconditioner::amg)
-    refuse("numerics.viscous_preconditioner = \"amg\" (choose \"stiff-block\" or \"jacobi\")");
 }
 
 template <int D>

@@ -36,9 +36,8 @@ class Simulation {
   // Continues from a state (a checkpoint's): the case's layout is not built again. InputError where the
   // state does not fit the case (the number of bodies, a body without particles, no pressure reference).
   Simulation(Model<D> model, State<D> state);
-  // One rank of a distributed run (stepping/rank_exchange.hpp): every rank lays out the case alike and keeps
-  // its share; the step then runs over this rank's own particles, the bodies' sums over the ranks. InputError
-  // for what is not distributed yet (the implicit viscous step's AMG preconditioner). Between steps
+  // One rank of a distributed run (stepping/rank_exchange.hpp): each rank lays out its share of the case;
+  // the step then runs over this rank's own particles, the bodies' sums over the ranks. Between steps
   // particles() holds the rank's own particles alone, and a body's members are its particles among them.
   Simulation(Model<D> model, std::unique_ptr<RankExchange<D>> ranks);
   // One rank of a distributed run continued from its share of a checkpoint (CheckpointShare), on as many
@@ -100,7 +99,6 @@ class Simulation {
 
  private:
   Simulation(Model<D> model, std::optional<State<D>> resumed, std::unique_ptr<RankExchange<D>> ranks);
-  void refuse_what_is_not_distributed() const;
   void size_workspace();
   // A distributed run's start of a step: every reorder_interval steps the own particles migrated to their
   // parts and ordered by cell; every step the halo's copies appended.
