@@ -43,6 +43,17 @@ constexpr std::array<RetiredKey, 1> retired_keys{{
      "started as `mpirun -np N isph run CASE` (README, \"On several MPI ranks\"); remove the key"},
 }};
 
+}  // namespace
+
+bool is_retired_key(std::string_view key) {
+  return std::any_of(retired_keys.begin(), retired_keys.end(), [&](const RetiredKey& k) {
+    return key.size() == k.section.size() + 1 + k.name.size() && key.starts_with(k.section) &&
+           key[k.section.size()] == '.' && key.ends_with(k.name);
+  });
+}
+
+namespace {
+
 // A key of the other dimension's cases alone (domain.depth in 2D): the message says which dimension takes it.
 // A retired key says what replaced it.
 template <int D>

@@ -43,6 +43,9 @@ std::string describe_keys();
 
 // The dotted name of every key, bodies written "bodies.N.<key>", in the order describe_keys lists them.
 std::vector<std::string> key_names();
+// Whether "section.name" is a key isph no longer reads (numerics.ppe_ranks): a case that sets it is refused
+// with what replaced it, and a checkpoint that lists it resumes without it.
+bool is_retired_key(std::string_view key);
 // Every key with the value the model holds, as the case file would write it ("numerics.cfl", "0.25"), in
 // the order of describe_keys, each body's keys as "bodies.<b>.<key>": what a checkpoint records of its case.
 template <int D>

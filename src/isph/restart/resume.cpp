@@ -23,6 +23,10 @@ ResumePoint<D> take(const std::filesystem::path& file, const std::filesystem::pa
   point.file = file;
   point.checkpoint = read_checkpoint<D>(file, share);
   Checkpoint<D>& k = point.checkpoint;
+  std::erase_if(k.case_of.overrides, [](const std::string& o) {  // a retired key's --set, of the run's isph
+    const std::string_view key = std::string_view(o).substr(0, o.find('='));
+    return is_retired_key(key.substr(0, key.find_last_not_of(' ') + 1));
+  });
   k.case_of.overrides.insert(k.case_of.overrides.end(), overrides.begin(), overrides.end());
   point.model = read_case_file<D>(case_file, k.case_of.overrides);
   point.model.name = k.case_of.name;
@@ -30,6 +34,7 @@ ResumePoint<D> take(const std::filesystem::path& file, const std::filesystem::pa
   for (auto& [key, value] : model_listing(point.model)) here.emplace(std::move(key), std::move(value));
   for (const auto& [key, there] : k.case_of.listing) {
     const auto found = here.find(key);
+    if (found == here.end() && is_retired_key(key)) continue;  // a key the run's isph read, retired since
     if (found == here.end())
       throw InputError(fmt::format("checkpoint '{}' refused: it is from another case: its key {} is not in {}",
                                    file.string(), key, case_file.string()));
