@@ -18,6 +18,12 @@ void CellGrid<D>::reset(Vec<D> lo, Vec<D> hi, double search_radius, int subdivis
 
 template <int D>
 void CellGrid<D>::bin(const std::vector<Vec<D>>& points) {
+  sort_into_cells(points);
+  gather_positions(points);
+}
+
+template <int D>
+void CellGrid<D>::sort_into_cells(const std::vector<Vec<D>>& points) {
   const std::size_t n = points.size();
   std::size_t n_cells = 1;
   for (int k = 0; k < D; ++k) n_cells *= static_cast<std::size_t>(n_[k]);
@@ -31,8 +37,12 @@ void CellGrid<D>::bin(const std::vector<Vec<D>>& points) {
   for (std::size_t c = 0; c < n_cells; ++c) cell_start_[c + 1] += cell_start_[c];
   cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) sorted_[cursor_[cell_index_[i]]++] = static_cast<std::int32_t>(i);
-  sorted_position_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) sorted_position_[k] = points[sorted_[k]];
+}
+
+template <int D>
+void CellGrid<D>::gather_positions(const std::vector<Vec<D>>& points) {
+  sorted_position_.resize(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) sorted_position_[k] = points[sorted_[k]];
 }
 
 template <int D>

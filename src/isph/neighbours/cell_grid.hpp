@@ -23,10 +23,10 @@ class CellGrid {
   // depend on how the particles are dealt out to the ranks.
   template <class Before>
   void bin(const std::vector<Vec<D>>& points, Before&& before) {
-    bin(points);
+    sort_into_cells(points);
     for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c)
       std::sort(sorted_.begin() + cell_start_[c], sorted_.begin() + cell_start_[c + 1], before);
-    for (std::size_t k = 0; k < sorted_.size(); ++k) sorted_position_[k] = points[sorted_[k]];
+    gather_positions(points);
   }
 
   // The number of cells along axis k, and the cell of p along it.
@@ -73,6 +73,8 @@ class CellGrid {
   }
 
  private:
+  void sort_into_cells(const std::vector<Vec<D>>& points);   // bin's counting sort
+  void gather_positions(const std::vector<Vec<D>>& points);  // sorted_position_ in the slots' order
   Vec<D> lo_;
   Vec<D> inv_size_ = filled<D>(1.0);
   std::array<int, D> n_{};

@@ -35,11 +35,7 @@ class HypreAmg final : public AmgPreconditioner {
     }
     const std::int32_t* column = A.column.data();
     if (rows_) {  // the local columns as global ones
-      global_column_.resize(A.column.size());
-      for (std::size_t k = 0; k < global_column_.size(); ++k) {
-        const std::int32_t p = A.column[k] / components_, m = A.column[k] % components_;
-        global_column_[k] = components_ * rows_->of_particle[static_cast<std::size_t>(p)] + m;
-      }
+      global_columns(A, *rows_, global_column_, components_);
       column = global_column_.data();
     }
     system_->set_rows({A.row_start.data(), column, A.value.data()});

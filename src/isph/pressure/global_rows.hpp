@@ -19,10 +19,19 @@ struct GlobalRows {
 };
 
 // The columns of `rows` (local indices of own particles and copies) as global rows, in `column`, entry for
-// entry: the diagonal stays first.
-inline void global_columns(const CsrMatrix& rows, const GlobalRows& numbering, std::vector<std::int32_t>& column) {
+// entry: the diagonal stays first. With `components` unknowns a particle (the implicit step's D), local
+// column c p + m is global c row(p) + m.
+inline void global_columns(const CsrMatrix& rows, const GlobalRows& numbering, std::vector<std::int32_t>& column,
+                           int components = 1) {
   column.resize(rows.column.size());
-  for (std::size_t k = 0; k < column.size(); ++k) column[k] = numbering.of_particle[rows.column[k]];
+  if (components == 1) {
+    for (std::size_t k = 0; k < column.size(); ++k) column[k] = numbering.of_particle[rows.column[k]];
+    return;
+  }
+  for (std::size_t k = 0; k < column.size(); ++k) {
+    const std::int32_t p = rows.column[k] / components, m = rows.column[k] % components;
+    column[k] = components * numbering.of_particle[static_cast<std::size_t>(p)] + m;
+  }
 }
 
 }  // namespace isph
