@@ -75,12 +75,25 @@ Timing measure(int resolution, int rank, int ranks) {
     t.transfer = MPI_Wtime() - start;
   }
 
-  // This rank's rows, their starts counted from 0 (as a helper rank holds them), in isph's own HypreSystem.
-  const std::int32_t offset = A.row_start[first];
-  std::vector<std::int32_t> row_start(static_cast<std::size_t>(count) + 1);
-  for (int i = 0; i <= count; ++i) row_start[static_cast<std::size_t>(i)] = A.row_start[first + i] - offset;
+  // This rank's rows in isph's own HypreSystem, as a run hands them over: its own block (columns of its
+  // rows, counted from its first) and its halo block (the other columns, kept global beside).
+  isph::CsrMatrix own, halo;
+  std::vector<std::int32_t> halo_global;
+  own.row_start.assign(1, 0);
+  halo.row_start.assign(1, 0);
+  for (int i = first; i < first + count; ++i) {
+    for (std::int32_t k = A.row_start[i]; k < A.row_start[i + 1]; ++k) {
+      const std::int32_t c = A.column[k];
+      const bool mine = c >= first && c < first + count;
+      (mine ? own : halo).column.push_back(mine ? c - first : count);
+      (mine ? own : halo).value.push_back(A.value[k]);
+      if (!mine) halo_global.push_back(c);
+    }
+    own.row_start.push_back(static_cast<std::int32_t>(own.column.size()));
+    halo.row_start.push_back(static_cast<std::int32_t>(halo.column.size()));
+  }
   isph::HypreSystem system(MPI_COMM_WORLD, n, first, count);
-  system.set_rows({row_start.data(), A.column.data() + offset, A.value.data() + offset});
+  system.set_rows(own, halo, halo_global.data());
   std::copy_n(source.data() + first, count, system.b());
 
   std::vector<double> setups, solves;

@@ -133,7 +133,7 @@ struct Distributed {
   GlobalRows rows;
   Operators<D> operators;
   PressureSystem ppe;
-  std::vector<std::int32_t> column;  // the rows' columns, global
+  std::vector<std::int32_t> own_column, halo_column;  // the rows' columns in the two blocks, global
   std::vector<std::int32_t> id_of_row;  // the particle of each global row
 
   explicit Distributed(const std::vector<Vec<D>>& points) {
@@ -157,7 +157,8 @@ struct Distributed {
     const auto own = static_cast<std::int32_t>(halo.owned());
     const auto zero = std::find(particles.id.begin(), particles.id.begin() + own, 0) - particles.id.begin();
     operators.assemble(particles.number_density, particles.density, zero < own ? std::int32_t(zero) : -1, ppe);
-    global_columns(ppe.matrix(), rows, column);
+    global_columns(ppe.matrix(), rows, own_column);
+    global_columns(ppe.halo_block(), rows, halo_column);
 
     id_of_row.resize(rows.total);
     std::vector<int> count(ranks_of()), first(ranks_of());
@@ -179,6 +180,17 @@ std::vector<std::pair<std::int32_t, double>> entries(const CsrMatrix& A, std::si
   return row;
 }
 
+// Own row i of a rank, its two blocks together, by particle id.
+template <int D>
+std::vector<std::pair<std::int32_t, double>> entries(const Distributed<D>& part, std::size_t i) {
+  const auto id = [&](std::int32_t g) { return part.id_of_row[g]; };
+  auto row = entries(part.ppe.matrix(), i, part.own_column.data(), id);
+  const auto halo = entries(part.ppe.halo_block(), i, part.halo_column.data(), id);
+  row.insert(row.end(), halo.begin(), halo.end());
+  std::sort(row.begin(), row.end());
+  return row;
+}
+
 template <class T>
 class DistributedPressure : public ::testing::Test {};
 TYPED_TEST_SUITE(DistributedPressure, Dimensions);
@@ -189,18 +201,25 @@ TYPED_TEST(DistributedPressure, RanksRowsAreTheOneRankMatrixRowForRow) {
   Distributed<D> part(whole.points);
   EXPECT_EQ(part.rows.total, static_cast<std::int32_t>(whole.points.size()));
   ASSERT_EQ(part.ppe.matrix().rows(), part.rows.count);
+  ASSERT_EQ(part.ppe.halo_block().rows(), part.rows.count);
   EXPECT_GT(sum_over_ranks(static_cast<long long>(part.halo.size())), 0);
-  // Every own row: the same particles as columns (the global rows named by their particles), the diagonal
-  // first, and the same values to rounding: psi and the tensors are sums over the same neighbours taken in
+  EXPECT_GT(sum_over_ranks(static_cast<long long>(part.ppe.halo_block().non_zeros())), 0);
+  // Every own row: the same particles as columns (the global rows named by their particles), its own block
+  // the own particles' columns with the diagonal first, its halo block the copies', and the same values to
+  // rounding: psi and the tensors are sums over the same neighbours taken in
   // another order (the rank's cell grid), ~100 terms: at most 1e-15 of the diagonal measured, on 2 and 3
   // ranks.
-  long long rows_differ = 0, misplaced_diagonal = 0;
+  long long rows_differ = 0, misplaced_diagonal = 0, misplaced_columns = 0;
   double worst = 0.0;
   const auto& A = part.ppe.matrix();
+  const auto& halo = part.ppe.halo_block();
+  const auto own = static_cast<std::int32_t>(part.own());
   for (std::size_t i = 0; i < part.own(); ++i) {
     const std::int32_t id = part.particles.id[i];
-    misplaced_diagonal += part.id_of_row[part.column[A.row_start[i]]] != id;
-    const auto mine = entries(A, i, part.column.data(), [&](std::int32_t g) { return part.id_of_row[g]; });
+    misplaced_diagonal += part.id_of_row[part.own_column[A.row_start[i]]] != id;
+    for (auto k = A.row_start[i]; k < A.row_start[i + 1]; ++k) misplaced_columns += A.column[k] >= own;
+    for (auto k = halo.row_start[i]; k < halo.row_start[i + 1]; ++k) misplaced_columns += halo.column[k] < own;
+    const auto mine = entries(part, i);
     const auto one = entries(whole.A(), id, whole.A().column.data(), [](std::int32_t j) { return j; });
     if (mine.size() != one.size()) {
       ++rows_differ;
@@ -214,6 +233,7 @@ TYPED_TEST(DistributedPressure, RanksRowsAreTheOneRankMatrixRowForRow) {
   }
   EXPECT_EQ(sum_over_ranks(rows_differ), 0);
   EXPECT_EQ(sum_over_ranks(misplaced_diagonal), 0);
+  EXPECT_EQ(sum_over_ranks(misplaced_columns), 0);
   EXPECT_LT(max_over_ranks(worst), 1e-14);
   // The rows of every rank together are every row once.
   std::vector<std::int32_t> ids = part.id_of_row;
@@ -234,7 +254,7 @@ TYPED_TEST(DistributedPressure, RanksRowsSolveTheOneRankSystem) {
     for (auto k = A.row_start[i]; k < A.row_start[i + 1]; ++k) b[i] += A.value[k] * p[A.column[k]];
 
   HypreSystem system(MPI_COMM_WORLD, part.rows.total, part.rows.first, part.rows.count);
-  system.set_rows({part.ppe.matrix().row_start.data(), part.column.data(), part.ppe.matrix().value.data()});
+  system.set_rows(part.ppe.matrix(), part.ppe.halo_block(), part.halo_column.data());
   for (std::size_t i = 0; i < part.own(); ++i) {
     system.b()[i] = b[part.particles.id[i]];
     system.x()[i] = 0.0;

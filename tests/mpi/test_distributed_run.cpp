@@ -189,11 +189,15 @@ void expect_the_same_bits_on_any_partition(const Flow& flow) {
   auto rows_by_id = [](const Simulation<D>& s) {
     std::map<std::int32_t, std::vector<double>> rows;
     const CsrMatrix& A = s.pressure_system().matrix();
+    const CsrMatrix& halo = s.pressure_system().halo_block();
+    auto values = [](const CsrMatrix& block, std::size_t i, int skip) {
+      return std::vector<double>(block.value.begin() + block.row_start[i] + skip,
+                                 block.value.begin() + block.row_start[i + 1]);
+    };
     for (std::size_t i = 0; i < s.own(); ++i) {
-      const auto first = static_cast<std::size_t>(A.row_start[i]), last = static_cast<std::size_t>(A.row_start[i + 1]);
-      std::vector<double> row = {s.pressure_source()[static_cast<Eigen::Index>(i)], A.value[first]};
-      std::vector<double> others(A.value.begin() + static_cast<std::ptrdiff_t>(first) + 1,
-                                 A.value.begin() + static_cast<std::ptrdiff_t>(last));
+      std::vector<double> row = {s.pressure_source()[static_cast<Eigen::Index>(i)], A.value[A.row_start[i]]};
+      std::vector<double> others = values(A, i, 1), to_copies = values(halo, i, 0);  // the diagonal apart
+      others.insert(others.end(), to_copies.begin(), to_copies.end());
       std::sort(others.begin(), others.end());
       row.insert(row.end(), others.begin(), others.end());
       rows[s.particles().id[i]] = row;

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,29 @@ TEST(PressureSystem, RowsSumToZeroExceptThePinnedOneOnALattice) {
   ppe.assemble(cloud.nb(), cloud.correction, rho, 0.01 / (16.0 * 16.0), pinned);
   ASSERT_EQ(ppe.matrix().rows(), static_cast<std::int32_t>(cloud.size()));
   expect_neumann_rows(ppe.matrix(), pinned);
+  // On one process every column is the own block's: the halo block has a row for each row and no entry.
+  EXPECT_EQ(ppe.halo_block().rows(), ppe.matrix().rows());
+  EXPECT_EQ(ppe.halo_block().non_zeros(), 0);
+}
+
+// A rank's rows whose columns mix its own unknowns (below its 3 rows) and the halo's copies (3 and up) go
+// into the two blocks entry for entry, in order; a one-process solver refuses a halo block with entries.
+TEST(CsrMatrix, SplitAtTheHaloKeepsEachRowsEntriesInOrder) {
+  CsrMatrix rows;
+  rows.row_start = {0, 3, 4, 7};
+  rows.column = {0, 4, 2, 1, 2, 3, 5};
+  rows.value = {1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0};
+  CsrMatrix own, halo;
+  split_at_halo(rows, own, halo);
+  EXPECT_EQ(own.row_start, (std::vector<std::int32_t>{0, 2, 3, 4}));
+  EXPECT_EQ(own.column, (std::vector<std::int32_t>{0, 2, 1, 2}));
+  EXPECT_EQ(own.value, (std::vector<double>{1.0, 3.0, 4.0, 5.0}));
+  EXPECT_EQ(halo.row_start, (std::vector<std::int32_t>{0, 1, 1, 3}));
+  EXPECT_EQ(halo.column, (std::vector<std::int32_t>{4, 3, 5}));
+  EXPECT_EQ(halo.value, (std::vector<double>{2.0, 6.0, 7.0}));
+  Vector b = Vector::Ones(3), x = Vector::Zero(3);
+  EXPECT_THROW(make_linear_solver(LinearSolverKind::bicgstab_jacobi, 1e-8, 10)->solve_blocks(own, halo, b, x),
+               std::logic_error);
 }
 
 TEST(PressureSystem, RowsSumToZeroOnRingsWithVaryingDensity) {

@@ -47,7 +47,11 @@ void exchange_field(const std::vector<T>& from, const ExchangePlan& plan, std::v
   buffer.resize(n * sizeof(T));
   for (std::size_t k = 0; k < n; ++k)
     std::memcpy(buffer.data() + k * sizeof(T), &from[plan.send_index[k]], sizeof(T));
-  to.resize(at + plan.received());  // after the packing: `from` may be `to`
+  // After the packing (`from` may be `to`). A field that grows takes 1/16 more room than it needs, not the
+  // double that vector's own growth would give it: the halo's copies, appended every step, change in number.
+  const std::size_t size = at + plan.received();
+  if (size > to.capacity()) to.reserve(size + size / 16);
+  to.resize(size);
   MPI_Datatype type;
   MPI_Type_contiguous(static_cast<int>(sizeof(T)), MPI_BYTE, &type);
   MPI_Type_commit(&type);

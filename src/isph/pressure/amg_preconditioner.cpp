@@ -15,9 +15,9 @@ namespace isph {
 
 namespace {
 
-// The rows' block over the ranks: on one process all of them, hypre reading the columns in place; over the
-// ranks of `comm` the rank's, its columns renumbered by `rows` (the unknown m of particle p is column
-// components p + m, globally components row(p) + m).
+// The rows' block over the ranks: on one process all of them, hypre reading them in place; over the ranks of
+// `comm` the rank's, split into its own and halo blocks (a copy), the halo's columns renumbered by `rows`
+// (the unknown m of particle p is column components p + m, globally components row(p) + m).
 class HypreAmg final : public AmgPreconditioner {
  public:
   HypreAmg() = default;
@@ -33,12 +33,13 @@ class HypreAmg final : public AmgPreconditioner {
       system_ = std::make_unique<HypreSystem>(comm_, shape.total, shape.first, shape.count);
       shape_ = shape;
     }
-    const std::int32_t* column = A.column.data();
-    if (rows_) {  // the local columns as global ones
-      global_columns(A, *rows_, global_column_, components_);
-      column = global_column_.data();
+    if (!rows_) {
+      system_->set_rows(A, {}, nullptr);
+    } else {  // the rows in their own and halo blocks, the halo's columns as global ones
+      split_at_halo(A, own_, halo_);
+      global_columns(halo_, *rows_, halo_global_, components_);
+      system_->set_rows(own_, halo_, halo_global_.data());
     }
-    system_->set_rows({A.row_start.data(), column, A.value.data()});
     system_->rebuild_hierarchy(0.0, 1, AmgSmoother::symmetric_gauss_seidel);
   }
 
@@ -56,7 +57,8 @@ class HypreAmg final : public AmgPreconditioner {
   const GlobalRows* rows_ = nullptr;  // a distributed run's numbering (its exchange's), or none
   int components_ = 1;
   RowShape shape_;
-  std::vector<std::int32_t> global_column_;
+  CsrMatrix own_, halo_;  // a distributed run's rows, split
+  std::vector<std::int32_t> halo_global_;
   std::unique_ptr<HypreSystem> system_;
 };
 

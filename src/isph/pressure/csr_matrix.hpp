@@ -17,6 +17,29 @@ struct CsrMatrix {
   std::int32_t non_zeros() const { return row_start.empty() ? 0 : row_start.back(); }
 };
 
+// A rank's rows of a system distributed over the ranks come in the two blocks that hypre's ParCSR keeps
+// (pressure/hypre_system.hpp): the own block, the entries at the rank's own unknowns (a local column is the
+// unknown's index on the rank, so it is hypre's diagonal-block column as it stands; the diagonal first), and
+// the halo block, those at the halo's copies (local columns from the own block's rows() on). On one process
+// the halo block has no entries. This splits rows whose columns mix the two, entry order kept.
+inline void split_at_halo(const CsrMatrix& rows, CsrMatrix& own, CsrMatrix& halo) {
+  const std::int32_t n = rows.rows();
+  for (CsrMatrix* block : {&own, &halo}) {
+    block->row_start.assign(1, 0);
+    block->column.clear();
+    block->value.clear();
+  }
+  for (std::int32_t i = 0; i < n; ++i) {
+    for (std::int32_t k = rows.row_start[i]; k < rows.row_start[i + 1]; ++k) {
+      CsrMatrix& block = rows.column[k] < n ? own : halo;
+      block.column.push_back(rows.column[k]);
+      block.value.push_back(rows.value[k]);
+    }
+    own.row_start.push_back(static_cast<std::int32_t>(own.column.size()));
+    halo.row_start.push_back(static_cast<std::int32_t>(halo.column.size()));
+  }
+}
+
 // Merge the (column, value) entries of one row in place: sort by column, add duplicates; returns the count.
 // Value: double, or a small vector type (the two components of a vector equation's rows).
 template <class Value>

@@ -52,7 +52,9 @@ class HypreBiCGSTAB final : public LinearSolver {
     rows_ = &rows;
   }
 
-  SolveReport solve(const CsrMatrix& A, const Vector& b, Vector& x) override {
+  SolveReport solve(const CsrMatrix& A, const Vector& b, Vector& x) override { return solve_blocks(A, {}, b, x); }
+
+  SolveReport solve_blocks(const CsrMatrix& A, const CsrMatrix& halo, const Vector& b, Vector& x) override {
     const int n = A.rows();
     if (over_ranks(b.squaredNorm(), MPI_SUM) == 0.0) {
       x.setZero();
@@ -67,8 +69,8 @@ class HypreBiCGSTAB final : public LinearSolver {
       system_ = std::make_unique<HypreSystem>(comm_, shape[0], shape[1], shape[2]);
       shape_ = shape;
     }
-    if (rows_) global_columns(A, *rows_, global_column_);
-    system_->set_rows({A.row_start.data(), rows_ ? global_column_.data() : A.column.data(), A.value.data()});
+    if (rows_) global_columns(halo, *rows_, halo_global_);
+    system_->set_rows(A, halo, halo_global_.data());
     std::copy_n(b.data(), system_->count(), system_->b());
 
     guess_ = x;
@@ -127,7 +129,7 @@ class HypreBiCGSTAB final : public LinearSolver {
   std::array<int, 3> shape_{};  // the system's (size, first row, rows) here
   MPI_Comm comm_ = MPI_COMM_SELF;  // this process alone (a distributed run's: all its ranks)
   const GlobalRows* rows_ = nullptr;  // a distributed run's numbering, or none
-  std::vector<std::int32_t> global_column_;
+  std::vector<std::int32_t> halo_global_;  // the global column of each entry of the halo block
   std::unique_ptr<HypreSystem> system_;  // this process's rows, reused while the size stays
   Vector guess_;
   SolverMemory memory_;  // the matrix of the last set-up and the solves on it: what a checkpoint needs

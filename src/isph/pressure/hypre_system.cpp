@@ -118,66 +118,47 @@ void HypreSystem::destroy_matrix() {
   A_ = nullptr;
 }
 
-void HypreSystem::set_rows(const RowBlock& rows) {
-  if (ranks_ == 1)
-    view_rows(rows);
-  else
-    split_rows(rows);
-}
-
-void HypreSystem::view_rows(const RowBlock& rows) {
-  hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(A_);
-  std::copy_n(rows.row_start, count_ + 1, hypre_CSRMatrixI(diag));
-  hypre_CSRMatrixJ(diag) = const_cast<HYPRE_Int*>(rows.column);
-  hypre_CSRMatrixData(diag) = const_cast<double*>(rows.value);
-  hypre_CSRMatrixNumNonzeros(diag) = rows.row_start[count_];
-  hypre_ParCSRMatrixSetNumNonzeros(A_);
-}
-
-// The columns of these rows go to the diagonal block (local index: column - first, diagonal first) and
-// the others to the off-diagonal block, numbered in the order of their global index.
-void HypreSystem::split_rows(const RowBlock& rows) {
-  const int last = first_ + count_, entries = rows.row_start[count_];
-  auto local = [&](std::int32_t c) { return c >= first_ && c < last; };
-  offd_columns_.clear();
-  for (int k = 0; k < entries; ++k)
-    if (!local(rows.column[k])) offd_columns_.push_back(rows.column[k]);
-  std::sort(offd_columns_.begin(), offd_columns_.end());
-  offd_columns_.erase(std::unique(offd_columns_.begin(), offd_columns_.end()), offd_columns_.end());
-  const int offd_entries = static_cast<int>(
-      std::count_if(rows.column, rows.column + entries, [&](std::int32_t c) { return !local(c); }));
-
-  destroy_matrix();
-  HYPRE_BigInt starts[2] = {first_, last};
-  A_ = hypre_ParCSRMatrixCreate(comm_, n_, n_, starts, starts, static_cast<HYPRE_Int>(offd_columns_.size()),
-                                entries - offd_entries, offd_entries);
-  hypre_ParCSRMatrixInitialize(A_);
-  hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(A_);
-  hypre_CSRMatrix* offd = hypre_ParCSRMatrixOffd(A_);
-  HYPRE_Int *di = hypre_CSRMatrixI(diag), *dj = hypre_CSRMatrixJ(diag), *oi = hypre_CSRMatrixI(offd),
-            *oj = hypre_CSRMatrixJ(offd);
-  double *dv = hypre_CSRMatrixData(diag), *ov = hypre_CSRMatrixData(offd);
-  int d = 0, o = 0;
-  for (int i = 0; i < count_; ++i) {
-    di[i] = d;
-    oi[i] = o;
-    for (int k = rows.row_start[i]; k < rows.row_start[i + 1]; ++k) {
-      const std::int32_t c = rows.column[k];
-      if (local(c)) {
-        dj[d] = c - first_;
-        dv[d++] = rows.value[k];
-      } else {
-        oj[o] = static_cast<HYPRE_Int>(std::lower_bound(offd_columns_.begin(), offd_columns_.end(), c) -
-                                       offd_columns_.begin());
-        ov[o++] = rows.value[k];
-      }
-    }
+void HypreSystem::set_rows(const CsrMatrix& own, const CsrMatrix& halo, const std::int32_t* halo_global) {
+  if (ranks_ > 1) {  // a new matrix: the halo's columns change from step to step
+    offd_columns_.assign(halo_global, halo_global + halo.non_zeros());
+    std::sort(offd_columns_.begin(), offd_columns_.end());
+    offd_columns_.erase(std::unique(offd_columns_.begin(), offd_columns_.end()), offd_columns_.end());
+    destroy_matrix();
+    HYPRE_BigInt starts[2] = {first_, first_ + count_};
+    A_ = hypre_ParCSRMatrixCreate(comm_, n_, n_, starts, starts, static_cast<HYPRE_Int>(offd_columns_.size()), 0,
+                                  halo.non_zeros());
+    hypre_ParCSRMatrixInitialize(A_);
+    hypre_CSRMatrixSetDataOwner(hypre_ParCSRMatrixDiag(A_), 0);
+    copy_halo_block(halo, halo_global);
   }
-  di[count_] = d;
-  oi[count_] = o;
-  std::copy(offd_columns_.begin(), offd_columns_.end(), hypre_ParCSRMatrixColMapOffd(A_));
+  view_own_block(own);
+  if (ranks_ > 1) hypre_MatvecCommPkgCreate(A_);
+}
+
+// hypre's diagonal block is the own block's arrays (no copy); only the row starts are hypre's.
+void HypreSystem::view_own_block(const CsrMatrix& own) {
+  hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(A_);
+  std::copy_n(own.row_start.data(), count_ + 1, hypre_CSRMatrixI(diag));
+  hypre_CSRMatrixJ(diag) = const_cast<HYPRE_Int*>(own.column.data());
+  hypre_CSRMatrixData(diag) = const_cast<double*>(own.value.data());
+  hypre_CSRMatrixNumNonzeros(diag) = own.non_zeros();
   hypre_ParCSRMatrixSetNumNonzeros(A_);
-  hypre_MatvecCommPkgCreate(A_);
+}
+
+// The off-diagonal block, its columns numbered in the order of their global index (a copy: only the rows
+// at the part's boundary have entries there).
+void HypreSystem::copy_halo_block(const CsrMatrix& halo, const std::int32_t* halo_global) {
+  hypre_CSRMatrix* offd = hypre_ParCSRMatrixOffd(A_);
+  HYPRE_Int *oi = hypre_CSRMatrixI(offd), *oj = hypre_CSRMatrixJ(offd);
+  double* ov = hypre_CSRMatrixData(offd);
+  const bool entries = halo.rows() > 0;  // a halo block without rows has no entries
+  for (int i = 0; i <= count_; ++i) oi[i] = entries ? halo.row_start[i] : 0;
+  for (int k = 0; k < halo.non_zeros(); ++k) {
+    oj[k] = static_cast<HYPRE_Int>(
+        std::lower_bound(offd_columns_.begin(), offd_columns_.end(), halo_global[k]) - offd_columns_.begin());
+    ov[k] = halo.value[k];
+  }
+  std::copy(offd_columns_.begin(), offd_columns_.end(), hypre_ParCSRMatrixColMapOffd(A_));
 }
 
 void HypreSystem::rebuild_hierarchy(double tolerance, int max_iterations, AmgSmoother smoother) {

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "isph/pressure/csr_matrix.hpp"
 #include "isph/pressure/linear_solver.hpp"
 
 namespace isph {
@@ -30,13 +31,6 @@ struct RankBlock {
 };
 RankBlock rank_block(MPI_Comm comm, long long count, const char* what);
 
-// Rows of a compressed-row matrix in global column indices, each with its diagonal first.
-struct RowBlock {
-  const std::int32_t* row_start;  // count + 1 offsets into column and value
-  const std::int32_t* column;
-  const double* value;
-};
-
 class HypreSystem {
  public:
   HypreSystem(MPI_Comm comm, int n, int first, int count);
@@ -46,9 +40,10 @@ class HypreSystem {
 
   int first() const { return first_; }
   int count() const { return count_; }
-  // This step's rows. On one process hypre works on them in place (they must stay unchanged until the
-  // solve is done); on several they are split into hypre's diagonal and off-diagonal blocks.
-  void set_rows(const RowBlock& rows);
+  // This step's rows, in their own and halo blocks (csr_matrix.hpp), with the global column of each of the
+  // halo block's entries. hypre works on the own block in place, as its diagonal block (it must stay
+  // unchanged until the solve is done); the halo block, empty on one process, becomes its off-diagonal block.
+  void set_rows(const CsrMatrix& own, const CsrMatrix& halo, const std::int32_t* halo_global);
   double* b() { return vector_data(b_); }
   double* x() { return vector_data(x_); }
 
@@ -63,8 +58,8 @@ class HypreSystem {
 
  private:
   static double* vector_data(hypre_ParVector* v) { return hypre_VectorData(hypre_ParVectorLocalVector(v)); }
-  void view_rows(const RowBlock& rows);
-  void split_rows(const RowBlock& rows);
+  void view_own_block(const CsrMatrix& own);
+  void copy_halo_block(const CsrMatrix& halo, const std::int32_t* halo_global);
   void destroy_matrix();
   void release_solvers();
 

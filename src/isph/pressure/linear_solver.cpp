@@ -3,10 +3,16 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 #include "isph/pressure/hypre_solver.hpp"
 
 namespace isph {
+
+SolveReport LinearSolver::solve_blocks(const CsrMatrix& own, const CsrMatrix& halo, const Vector& b, Vector& x) {
+  if (halo.non_zeros() > 0) throw std::logic_error("a solver on one process was given rows with a halo block");
+  return solve(own, b, x);
+}
 
 namespace {
 

@@ -31,6 +31,9 @@ class LinearSolver {
   virtual ~LinearSolver() = default;
   // Solve A x = b to the relative tolerance, starting from the x given (warm start).
   virtual SolveReport solve(const CsrMatrix& A, const Vector& b, Vector& x) = 0;
+  // The same with the rows in their own and halo blocks (csr_matrix.hpp), as a distributed run assembles
+  // them; a solver on one process takes a halo block without entries alone (std::logic_error otherwise).
+  virtual SolveReport solve_blocks(const CsrMatrix& own, const CsrMatrix& halo, const Vector& b, Vector& x);
   // The memory above (kept by the solver, not copied); solvers that build everything afresh in each solve
   // have none (nullptr).
   virtual const SolverMemory* memory() const { return nullptr; }

@@ -1,6 +1,7 @@
 #include "isph/pressure/ppe.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 
@@ -13,17 +14,19 @@ namespace isph {
 
 namespace {
 
-// The number of distinct columns of row i: its real neighbours (self included), and the parents of its
-// images that are neither real neighbours nor parents of an earlier image.
+// The number of distinct columns of row i in the own block and in the halo block: its real neighbours (self
+// included), and the parents of its images that are neither real neighbours nor parents of an earlier image;
+// a column is the own block's below `own` (a rank's own particles; every real one on one process).
 template <int D>
-std::int32_t distinct_columns(const NeighbourList<D>& list, const Points<D>& points, std::size_t i) {
+std::array<std::int32_t, 2> distinct_columns(const NeighbourList<D>& list, const Points<D>& points, std::size_t i,
+                                             std::int32_t own) {
   const auto n_real = static_cast<std::int32_t>(points.n_real);
   const auto first = list.begin(i), last = list.end(i);
-  std::int32_t count = 0;
+  std::array<std::int32_t, 2> count{0, 0};
   for (auto k = first; k < last; ++k) {
     const std::int32_t j = list.index[k];
     if (j < n_real) {
-      ++count;
+      ++count[j >= own];
       continue;
     }
     const std::int32_t p = points.parent[j];
@@ -32,7 +35,7 @@ std::int32_t distinct_columns(const NeighbourList<D>& list, const Points<D>& poi
       const std::int32_t jq = list.index[q];
       seen = jq < n_real ? jq == p : (q < k && points.parent[jq] == p);
     }
-    count += !seen;
+    if (!seen) ++count[p >= own];
   }
   return count;
 }
@@ -66,16 +69,20 @@ void PressureSystem::assemble(const Neighbourhood<D>& nb, const Correction<D>& c
   const std::size_t n = nb.list.rows();
   const auto pinned_row = static_cast<std::size_t>(pinned);
 
-  // Pass 1: the length of every merged row, hence the row starts.
+  // Pass 1: the length of every merged row in each block, hence the row starts.
+  const auto own = static_cast<std::int32_t>(n);
   resize_for_overwrite(row_length_, n);
   for_each_particle(n, [&](std::size_t i) {
-    row_length_[i] = i == pinned_row ? 1 : distinct_columns(nb.list, nb.points, i);
+    row_length_[i] = i == pinned_row ? std::array<std::int32_t, 2>{1, 0} : distinct_columns(nb.list, nb.points, i, own);
   });
-  resize_for_overwrite(A_.row_start, n + 1);
-  A_.row_start[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) A_.row_start[i + 1] = A_.row_start[i] + row_length_[i];
-  resize_for_overwrite(A_.column, static_cast<std::size_t>(A_.row_start[n]));
-  resize_for_overwrite(A_.value, static_cast<std::size_t>(A_.row_start[n]));
+  for (const int b : {0, 1}) {
+    CsrMatrix& block = b == 0 ? A_ : halo_;
+    resize_for_overwrite(block.row_start, n + 1);
+    block.row_start[0] = 0;
+    for (std::size_t i = 0; i < n; ++i) block.row_start[i + 1] = block.row_start[i] + row_length_[i][b];
+    resize_for_overwrite(block.column, static_cast<std::size_t>(block.row_start[n]));
+    resize_for_overwrite(block.value, static_cast<std::size_t>(block.row_start[n]));
+  }
   // Every thread's scratch holds the longest unmerged row (its neighbours and the diagonal).
   const auto longest = static_cast<std::size_t>(
       max_over(n, [&](std::size_t i) { return static_cast<double>(nb.list.end(i) - nb.list.begin(i)); }) +
@@ -87,8 +94,8 @@ void PressureSystem::assemble(const Neighbourhood<D>& nb, const Correction<D>& c
       row.value.resize(longest);
     }
 
-  // Pass 2: each row staged (neighbours mapped to parents, plus the diagonal), merged, and written with the
-  // diagonal first.
+  // Pass 2: each row staged (neighbours mapped to parents, plus the diagonal), merged, and written: the own
+  // columns, which sort first, with the diagonal first, then the halo's.
   for_each_particle(n, [&](std::size_t i) {
     std::int32_t* out_col = &A_.column[static_cast<std::size_t>(A_.row_start[i])];
     double* out_val = &A_.value[static_cast<std::size_t>(A_.row_start[i])];
@@ -112,12 +119,16 @@ void PressureSystem::assemble(const Neighbourhood<D>& nb, const Correction<D>& c
     row.column[m] = static_cast<std::int32_t>(i);
     row.value[m] = diagonal;
     const std::int32_t merged = merge_row_entries(row.column.data(), row.value.data(), m + 1);
-    assert(merged == row_length_[i]);
-    std::copy_n(row.column.data(), merged, out_col);
-    std::copy_n(row.value.data(), merged, out_val);
-    const auto d = std::find(out_col, out_col + merged, static_cast<std::int32_t>(i)) - out_col;
+    const std::int32_t in_own = row_length_[i][0];
+    assert(merged == in_own + row_length_[i][1]);
+    std::copy_n(row.column.data(), in_own, out_col);
+    std::copy_n(row.value.data(), in_own, out_val);
+    const auto d = std::find(out_col, out_col + in_own, static_cast<std::int32_t>(i)) - out_col;
     std::swap(out_col[0], out_col[d]);
     std::swap(out_val[0], out_val[d]);
+    const auto halo_start = static_cast<std::size_t>(halo_.row_start[i]);
+    std::copy(row.column.data() + in_own, row.column.data() + merged, halo_.column.data() + halo_start);
+    std::copy(row.value.data() + in_own, row.value.data() + merged, halo_.value.data() + halo_start);
   });
 }
 

@@ -5,6 +5,7 @@
 // system is singular, so the row of one pinned particle is replaced by p = 0 (notes §8). The matrix is stored
 // as A = -L so that its diagonal is positive.
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -39,20 +40,22 @@ double pressure_source(const Neighbourhood<D>& nb, const Correction<D>& c, const
 class PressureSystem {
  public:
   // Assemble A = -L(1/rho) in compressed rows, in parallel, one row for each row of the neighbour list (every
-  // real particle, or a rank's own), its columns the real points (images folded into their parents);
-  // `pinned` is the row replaced by p = 0 (none if it is no row).
+  // real particle, or a rank's own), its columns the real points (images folded into their parents), in the
+  // own and halo blocks (csr_matrix.hpp: on one process every column is the own block's); `pinned` is the
+  // row replaced by p = 0 (none if it is no row).
   template <int D>
   void assemble(const Neighbourhood<D>& nb, const Correction<D>& c, const std::vector<double>& rho, double eta2,
                 std::int32_t pinned);
-  const CsrMatrix& matrix() const { return A_; }
+  const CsrMatrix& matrix() const { return A_; }  // the own block: the whole matrix on one process
+  const CsrMatrix& halo_block() const { return halo_; }
 
  private:
   struct RowScratch {  // one thread's unmerged row
     std::vector<std::int32_t> column;
     std::vector<double> value;
   };
-  CsrMatrix A_;
-  std::vector<std::int32_t> row_length_;
+  CsrMatrix A_, halo_;
+  std::vector<std::array<std::int32_t, 2>> row_length_;  // each row's entries in the own and halo blocks
   std::vector<RowScratch> scratch_;
 };
 

@@ -381,7 +381,7 @@ SolveReport Simulation<D>::solve_pressure() {
     p_.setZero();
   else
     for (std::size_t i = 0; i < n; ++i) p_[i] = unknown[i];  // warm start
-  const SolveReport report = solver_->solve(ppe_.matrix(), rhs_, p_);
+  const SolveReport report = solver_->solve_blocks(ppe_.matrix(), ppe_.halo_block(), rhs_, p_);
   for (std::size_t i = 0; i < n; ++i) unknown[i] = p_[i];
   return report;
 }
