@@ -65,15 +65,15 @@ TEST(RunSize, ACaseBeyondTheMemoryAvailableIsRefusedWithTheEstimateAndTheKey) {
             std::string::npos);
 }
 
-// On N MPI ranks a rank takes 20 MiB and 1.5 times the one-process bytes a particle over N (the measured
-// 1.4 and 1.47 of Taylor-Green at 1000^2 on 2 and 4 ranks, docs/performance.md); a case too large for
+// On N MPI ranks a rank takes 20 MiB and 1.2 times the one-process bytes a particle over N (the measured
+// 1.13 and 1.16 of Taylor-Green at 1000^2 on 2 and 4 ranks, docs/performance.md); a case too large for
 // this machine names the fewest ranks (a power of two) on which a rank would fit, and a rank's need there.
 TEST(RunSize, OnRanksARankTakesItsShareAndATooLargeCaseNamesTheRanksItWouldFitOn) {
   const Model<2> c100 = case_of("paper/C100.toml", {"numerics.resolution=48"});
   const RunSize one = estimate_run_size(c100), four = estimate_run_size(c100, 4);
   EXPECT_EQ(four.ranks, 4);
   const double process = 20.0 * 1024 * 1024;
-  EXPECT_NEAR((four.bytes - process) / ((one.bytes - process) / 4.0), 1.5, 1e-9);
+  EXPECT_NEAR((four.bytes - process) / ((one.bytes - process) / 4.0), 1.2, 1e-9);
   EXPECT_NE(describe(four).find("a rank on 4 MPI ranks"), std::string::npos) << describe(four);
   // 0.1 GiB: C100 at d/dx 48 takes about 0.77 GiB on one process, so 16 ranks (0.09 GiB a rank) fit.
   const std::string message = refusal(c100, 0.1 * bytes_per_gib);

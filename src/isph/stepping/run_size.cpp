@@ -42,10 +42,12 @@ constexpr double implicit_viscosity_bytes = 250.0;  // per particle, with numeri
 constexpr double bytes_3d_over_2d = 3.3;
 
 // A rank of a distributed run takes more per particle it owns than one process does per particle: the
-// halo's copies, the rows' global columns and hypre's off-rank parts. Measured peaks of Taylor-Green at
-// 1000^2 (docs/performance.md): 1.91 GiB on one process, 1.32-1.34 GiB a rank on 2 ranks and 0.70 GiB on
-// 4, so 1.4 and 1.47 times the one-process bytes over the ranks; rounded up.
-constexpr double distributed_over_one = 1.5;
+// halo's copies (each a whole particle), hypre's off-rank block and communication packages. Measured peaks on
+// efd9ee0 (docs/performance.md): Taylor-Green at 1000^2, 1.90 GiB on one process, 1.07 GiB a rank on 2
+// ranks and 0.55 GiB on 4 (1.13 and 1.16 times the one-process bytes over the ranks); Beltrami at 80^3, 1.90
+// GiB and 1.07 GiB on 2 (1.13, its halo 12.5 % of a rank's particles); rounded up. A 3D part much smaller
+// than 250,000 particles has a larger halo and takes more.
+constexpr double distributed_over_one = 1.2;
 
 // The rows of the pressure matrix: the points within a kernel support of reach r dx, and the diagonal.
 template <int D>
