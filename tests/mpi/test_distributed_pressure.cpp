@@ -218,7 +218,8 @@ TYPED_TEST(DistributedPressure, RanksRowsAreTheOneRankMatrixRowForRow) {
     const std::int32_t id = part.particles.id[i];
     misplaced_diagonal += part.id_of_row[part.own_column[A.row_start[i]]] != id;
     for (auto k = A.row_start[i]; k < A.row_start[i + 1]; ++k) misplaced_columns += A.column[k] >= own;
-    for (auto k = halo.row_start[i]; k < halo.row_start[i + 1]; ++k) misplaced_columns += halo.column[k] < own;
+    for (auto k = halo.row_start[i]; k < halo.row_start[i + 1]; ++k)
+      misplaced_columns += halo.column[k] < own;
     const auto mine = entries(part, i);
     const auto one = entries(whole.A(), id, whole.A().column.data(), [](std::int32_t j) { return j; });
     if (mine.size() != one.size()) {

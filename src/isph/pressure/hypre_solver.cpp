@@ -52,7 +52,9 @@ class HypreBiCGSTAB final : public LinearSolver {
     rows_ = &rows;
   }
 
-  SolveReport solve(const CsrMatrix& A, const Vector& b, Vector& x) override { return solve_blocks(A, {}, b, x); }
+  SolveReport solve(const CsrMatrix& A, const Vector& b, Vector& x) override {
+    return solve_blocks(A, {}, b, x);
+  }
 
   SolveReport solve_blocks(const CsrMatrix& A, const CsrMatrix& halo, const Vector& b, Vector& x) override {
     const int n = A.rows();

@@ -125,8 +125,8 @@ void HypreSystem::set_rows(const CsrMatrix& own, const CsrMatrix& halo, const st
     offd_columns_.erase(std::unique(offd_columns_.begin(), offd_columns_.end()), offd_columns_.end());
     destroy_matrix();
     HYPRE_BigInt starts[2] = {first_, first_ + count_};
-    A_ = hypre_ParCSRMatrixCreate(comm_, n_, n_, starts, starts, static_cast<HYPRE_Int>(offd_columns_.size()), 0,
-                                  halo.non_zeros());
+    const auto offd_columns = static_cast<HYPRE_Int>(offd_columns_.size());
+    A_ = hypre_ParCSRMatrixCreate(comm_, n_, n_, starts, starts, offd_columns, 0, halo.non_zeros());
     hypre_ParCSRMatrixInitialize(A_);
     hypre_CSRMatrixSetDataOwner(hypre_ParCSRMatrixDiag(A_), 0);
     copy_halo_block(halo, halo_global);

@@ -9,8 +9,10 @@
 
 namespace isph {
 
-SolveReport LinearSolver::solve_blocks(const CsrMatrix& own, const CsrMatrix& halo, const Vector& b, Vector& x) {
-  if (halo.non_zeros() > 0) throw std::logic_error("a solver on one process was given rows with a halo block");
+SolveReport LinearSolver::solve_blocks(const CsrMatrix& own, const CsrMatrix& halo, const Vector& b,
+                                       Vector& x) {
+  if (halo.non_zeros() > 0)
+    throw std::logic_error("a solver on one process was given rows with a halo block");
   return solve(own, b, x);
 }
 

@@ -18,8 +18,8 @@ namespace {
 // included), and the parents of its images that are neither real neighbours nor parents of an earlier image;
 // a column is the own block's below `own` (a rank's own particles; every real one on one process).
 template <int D>
-std::array<std::int32_t, 2> distinct_columns(const NeighbourList<D>& list, const Points<D>& points, std::size_t i,
-                                             std::int32_t own) {
+std::array<std::int32_t, 2> distinct_columns(const NeighbourList<D>& list, const Points<D>& points,
+                                             std::size_t i, std::int32_t own) {
   const auto n_real = static_cast<std::int32_t>(points.n_real);
   const auto first = list.begin(i), last = list.end(i);
   std::array<std::int32_t, 2> count{0, 0};
@@ -73,7 +73,8 @@ void PressureSystem::assemble(const Neighbourhood<D>& nb, const Correction<D>& c
   const auto own = static_cast<std::int32_t>(n);
   resize_for_overwrite(row_length_, n);
   for_each_particle(n, [&](std::size_t i) {
-    row_length_[i] = i == pinned_row ? std::array<std::int32_t, 2>{1, 0} : distinct_columns(nb.list, nb.points, i, own);
+    row_length_[i] =
+        i == pinned_row ? std::array<std::int32_t, 2>{1, 0} : distinct_columns(nb.list, nb.points, i, own);
   });
   for (const int b : {0, 1}) {
     CsrMatrix& block = b == 0 ? A_ : halo_;
