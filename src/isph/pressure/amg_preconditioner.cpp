@@ -28,7 +28,7 @@ class HypreAmg final : public AmgPreconditioner {
     const int n = A.rows();
     const RowShape shape = rows_ ? RowShape{components_ * rows_->total, components_ * rows_->first, n}
                                  : RowShape{n, 0, n};
-    if (!system_ || shape.total != shape_.total || shape.first != shape_.first || shape.count != shape_.count) {
+    if (!system_ || shape != shape_) {
       system_.reset();
       system_ = std::make_unique<HypreSystem>(comm_, shape.total, shape.first, shape.count);
       shape_ = shape;
@@ -52,6 +52,7 @@ class HypreAmg final : public AmgPreconditioner {
  private:
   struct RowShape {
     int total = 0, first = 0, count = 0;
+    bool operator==(const RowShape&) const = default;
   };
   MPI_Comm comm_ = MPI_COMM_SELF;
   const GlobalRows* rows_ = nullptr;  // a distributed run's numbering (its exchange's), or none

@@ -24,10 +24,6 @@ struct GlobalRows {
 inline void global_columns(const CsrMatrix& rows, const GlobalRows& numbering, std::vector<std::int32_t>& column,
                            int components = 1) {
   column.resize(rows.column.size());
-  if (components == 1) {
-    for (std::size_t k = 0; k < column.size(); ++k) column[k] = numbering.of_particle[rows.column[k]];
-    return;
-  }
   for (std::size_t k = 0; k < column.size(); ++k) {
     const std::int32_t p = rows.column[k] / components, m = rows.column[k] % components;
     column[k] = components * numbering.of_particle[static_cast<std::size_t>(p)] + m;
