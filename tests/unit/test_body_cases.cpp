@@ -95,6 +95,28 @@ TEST(BodyCasesErrors, AKeyOfAnotherShapeOrMotionIsRejected) {
   expect_contains(error_of_text(body_case("shape = \"hexagon\"\n")), "bodies.0.shape");
 }
 
+TEST(BodyCases, ANoSlipSurfaceIsReadForAHeldBody) {
+  const Model<2> f = read_case_string(body_case("motion = \"fixed\"\nsurface = \"no_slip\"\n"));
+  EXPECT_TRUE(f.bodies[0].no_slip());
+  EXPECT_EQ(f.bodies[0].blended_viscosity_ratio(), 1.0);
+  const Model<2> paper = read_case_string(body_case("viscosity_ratio = 10\n"));
+  EXPECT_FALSE(paper.bodies[0].no_slip());
+  EXPECT_EQ(paper.bodies[0].blended_viscosity_ratio(), 10.0);
+}
+
+TEST(BodyCasesErrors, ANoSlipSurfaceOnAFreeBodyOrWithItsViscosityOrTheImplicitStepIsRejected) {
+  const std::string free = error_of_text(body_case("surface = \"no_slip\"\n"));
+  expect_contains(free, "bodies.0.surface");
+  expect_contains(free, "fixed or prescribed");
+  expect_contains(error_of_text(body_case("motion = \"fixed\"\nsurface = \"no_slip\"\nviscosity_ratio = 10\n")),
+                  "bodies.0.viscosity_ratio");
+  const std::string implicit = error_of_text(body_case("motion = \"fixed\"\nsurface = \"no_slip\"\n"),
+                                             {"numerics.viscous_step=implicit"});
+  expect_contains(implicit, "bodies.0.surface");
+  expect_contains(implicit, "implicit");
+  expect_contains(error_of_text(body_case("surface = \"rough\"\n")), "bodies.0.surface");
+}
+
 TEST(BodyCasesErrors, BadDimensionsNameTheirKey) {
   expect_contains(error_of_text(body_case("shape = \"ellipse\"\nsemi_axes = [0.4, -0.2]\n")),
                   "bodies.0.semi_axes");

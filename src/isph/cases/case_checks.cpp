@@ -104,6 +104,20 @@ void check_body_keys(const Model<D>& c, std::size_t i, const Origins& origins) {
     for (std::string_view name : kPrescribedKeys) reject(name, "a body whose motion is not \"prescribed\"");
   if (body.motion != Motion::free)
     for (std::string_view name : kFreeKeys) reject(name, "a body whose motion is not \"free\"");
+  if (body.no_slip()) {
+    reject("viscosity_ratio", "a body whose surface is \"no_slip\" (its particles take the fluid's viscosity)");
+    const std::string key = fmt::format("bodies.{}.surface", i);
+    if (!body.held())
+      fail(origins, key,
+           fmt::format("{} = \"no_slip\" is for a fixed or prescribed body: a free body's surface is the "
+                       "blended band of the paper (surface = \"blended\")",
+                       key));
+    if (c.numerics.viscous_step != ViscousStep::explicit_euler)
+      fail(origins, key,
+           fmt::format("{} = \"no_slip\" is not built for numerics.viscous_step = \"implicit\" yet: use the "
+                       "explicit step",
+                       key));
+  }
   std::vector<std::pair<std::string, std::string>> expressions;
   for (const std::string& text : body.velocity) expressions.emplace_back(fmt::format("bodies.{}.velocity", i), text);
   if constexpr (D == 2)

@@ -270,6 +270,7 @@ std::vector<KeySpec<D>> body_keys() {
   std::vector<KeySpec<D>> motion{
       key<D>("density_ratio", &B::density_ratio, "", positive, "R = rho_s / rho_f"),
       key<D>("viscosity_ratio", &B::viscosity_ratio, "", positive, "M = mu_s / mu_f, the solid's viscosity"),
+      choice<D>("surface", &B::surface, surface_names, "how the fluid meets the body"),
       choice<D>("motion", &B::motion, motion_names, "how the body moves"),
       key<D>("velocity", &B::velocity, "U", std::nullopt,
           D == 2 ? "prescribed: velocity of the centre [\"u(t)\", \"v(t)\"], expressions in t (muParser)"

@@ -55,6 +55,17 @@ inline constexpr std::array<Named<Motion>, 3> motion_names{{
     {"prescribed", Motion::prescribed, "velocity and angular_velocity are expressions in t"},
 }};
 
+// How the fluid meets a body. The paper's solid is a second fluid of viscosity M, its properties blended
+// across the outline by the colour function (Eq. 6-8). A held body may instead be a no-slip surface: its
+// particles take the fluid's viscosity and carry, into the viscous term, the fluid's velocity extrapolated
+// through the outline (boundaries/body_surface.hpp; docs/decisions.md, "A no-slip surface for held bodies").
+enum class BodySurface { blended, no_slip };
+inline constexpr std::array<Named<BodySurface>, 2> surface_names{{
+    {"blended", BodySurface::blended, "a second fluid of viscosity M, blended across the outline (the paper's)"},
+    {"no_slip", BodySurface::no_slip,
+     "fixed or prescribed bodies: the fluid's velocity extrapolated through the outline, no viscous band"},
+}};
+
 // The prescribed spin's expressions: omega(t) in 2D, [wx(t), wy(t), wz(t)] in 3D.
 template <int D>
 using SpinExpressions = std::conditional_t<D == 2, std::string, std::array<std::string, 3>>;
@@ -73,6 +84,7 @@ struct BodySpec {
   std::array<double, 4> orientation{0.0, 0.0, 1.0, 0.0};  // 3D: [axis x, y, z, angle in rad], initially
   double density_ratio = 1.25;   // R = rho_s / rho_f
   double viscosity_ratio = 100;  // M = mu_s / mu_f
+  BodySurface surface = BodySurface::blended;
   Motion motion = Motion::free;
   std::array<std::string, D> velocity = make_names<D>();  // prescribed: U(t)
   SpinExpressions<D> angular_velocity = spin_names();     // prescribed: omega(t)
@@ -80,6 +92,9 @@ struct BodySpec {
   Spin<D> initial_angular_velocity{};                     // free
 
   bool held() const { return motion != Motion::free; }  // its velocity is given, not computed
+  bool no_slip() const { return surface == BodySurface::no_slip; }
+  // The viscosity its particles take in the blending (Eq. 7-8): M, or the fluid's at a no-slip surface.
+  double blended_viscosity_ratio() const { return no_slip() ? 1.0 : viscosity_ratio; }
 
  private:
   template <int N>

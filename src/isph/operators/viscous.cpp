@@ -35,17 +35,20 @@ void ViscousTerm::apply(const Neighbourhood<D>& nb, const Correction<D>& c, cons
 }
 
 template <int D>
-void ViscousTerm::find_wall_band(const Neighbourhood<D>& nb) {
+void ViscousTerm::find_wall_band(const Neighbourhood<D>& nb, const std::vector<std::uint8_t>& at_no_slip_body) {
   if (form != ViscousOperator::nested || band_form != WallBand::pairwise) {
     in_wall_band_.clear();
     return;
   }
+  const bool bodies = !at_no_slip_body.empty();
   in_wall_band_.resize(nb.list.rows());
   for_each_particle(nb.list.rows(), [&](std::size_t i) {
     bool meets_a_wall = false;
     for (auto k = nb.list.begin(i); k < nb.list.end(i) && !meets_a_wall; ++k) {
-      const Vec<D> r = nb.points.reflect[nb.list.index[k]];
+      const auto j = nb.list.index[k];
+      const Vec<D> r = nb.points.reflect[j];
       for (int a = 0; a < D; ++a) meets_a_wall = meets_a_wall || r[a] != 1.0;
+      meets_a_wall = meets_a_wall || (bodies && at_no_slip_body[nb.points.parent[j]]);
     }
     in_wall_band_[i] = meets_a_wall;
   });
@@ -69,12 +72,12 @@ double ViscousTerm::diagonal(const Neighbourhood<D>& nb, const Correction<D>& c,
 
 template void ViscousTerm::apply(const Neighbourhood<2>&, const Correction<2>&, const std::vector<Vec<2>>&,
                                  const std::vector<double>&, ViscousWorkspace<2>&, std::vector<Vec<2>>&) const;
-template void ViscousTerm::find_wall_band(const Neighbourhood<2>&);
+template void ViscousTerm::find_wall_band(const Neighbourhood<2>&, const std::vector<std::uint8_t>&);
 template double ViscousTerm::diagonal(const Neighbourhood<2>&, const Correction<2>&, const std::vector<double>&,
                                       std::size_t) const;
 template void ViscousTerm::apply(const Neighbourhood<3>&, const Correction<3>&, const std::vector<Vec<3>>&,
                                  const std::vector<double>&, ViscousWorkspace<3>&, std::vector<Vec<3>>&) const;
-template void ViscousTerm::find_wall_band(const Neighbourhood<3>&);
+template void ViscousTerm::find_wall_band(const Neighbourhood<3>&, const std::vector<std::uint8_t>&);
 template double ViscousTerm::diagonal(const Neighbourhood<3>&, const Correction<3>&, const std::vector<double>&,
                                       std::size_t) const;
 

@@ -65,7 +65,9 @@ Vec<D> pairwise_viscous_term(const Neighbourhood<D>& nb, const Correction<D>& c,
 // The wall band: the rows whose support meets a mirror image (a wall's, not a periodic copy). Up to the
 // walls the nested form has growing modes there (the images' G' = S G R and the half-empty corrective
 // tensor), so by default those rows take the pairwise form, which is dissipative; with it every eigenvalue
-// of the operator is <= 0 (ViscousSpectrum.*, docs/decisions.md).
+// of the operator is <= 0 (ViscousSpectrum.*, docs/decisions.md). The rows whose support meets a particle
+// of a no-slip body (boundaries/body_surface.hpp) join the band: its extrapolated velocities reach one
+// support into the body, the reach of the pairwise form, where the nested form reads two.
 struct ViscousTerm {
   ViscousTerm(ViscousOperator form_, Blending blending_, double eta2_, WallBand band_form_ = WallBand::pairwise)
       : form(form_), blending(blending_), eta2(eta2_), band_form(band_form_) {}
@@ -75,9 +77,10 @@ struct ViscousTerm {
   double eta2;        // of Eq. (20)
   WallBand band_form;
 
-  // Mark the rows of the wall band for this step's neighbour lists (before apply).
+  // Mark the rows of the wall band for this step's neighbour lists (before apply); at_no_slip_body: per real
+  // particle, whether it belongs to a no-slip body (empty: none does).
   template <int D>
-  void find_wall_band(const Neighbourhood<D>& nb);
+  void find_wall_band(const Neighbourhood<D>& nb, const std::vector<std::uint8_t>& at_no_slip_body = {});
   // Whether row i takes the pairwise form: the pairwise term, or the nested one's wall band.
   bool pairwise_row(std::size_t i) const {
     return form == ViscousOperator::pairwise || (i < in_wall_band_.size() && in_wall_band_[i]);

@@ -25,7 +25,7 @@ void blend_phases(const Neighbourhood<D>& nb, const Kernel<D>& colour_kernel, co
         if (b != fluid_phase) {
           solid += w;
           solid_rho += w * bodies[b].density_ratio;
-          solid_mu += w * bodies[b].viscosity_ratio;
+          solid_mu += w * bodies[b].blended_viscosity_ratio();
         }
       }
       const double c = all > 0.0 ? solid / all : 0.0;

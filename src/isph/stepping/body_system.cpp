@@ -4,8 +4,10 @@
 
 #include <array>
 
+#include "isph/boundaries/body_surface.hpp"
 #include "isph/core/errors.hpp"
 #include "isph/core/parallel.hpp"
+#include "isph/shapes/placed_solid.hpp"
 
 namespace isph {
 
@@ -53,6 +55,7 @@ void BodySystem<D>::set_up(State<D>& state, bool resumed) {
       set_reference_shape(body, particles, centres[b], model_.domain, initial_orientation(model_.bodies[b]));
     held_.emplace_back(model_.bodies[b], b, model_.physical);
     any_held_ = any_held_ || model_.bodies[b].held();
+    any_no_slip_ = any_no_slip_ || model_.bodies[b].no_slip();
     shapes_.push_back(shape_of(model_.bodies[b], b));
   }
   loads_.resize(state.bodies.size());
@@ -118,6 +121,41 @@ void BodySystem<D>::hold_rows(const State<D>& state, double t, std::vector<Vec<D
       scale[j] = 0.0;
       u[j] = rhs[j];
     }
+  }
+}
+
+// A no-slip body as Eq. (S1) sees it: its signed distance and rigid velocity field, across a periodic side
+// from the nearest image of its centre.
+template <int D>
+struct RigidSurface {
+  Placed<D> placed;
+  RigidMotion<D> motion;
+  const Domain<D>& domain;
+
+  double distance(Vec<D> x) const {
+    return placed.signed_distance(placed.centre + domain.separation(x, placed.centre));
+  }
+  Vec<D> velocity(Vec<D> x) const {
+    return motion.U + spin_velocity(motion.omega, domain.separation(x, placed.centre));
+  }
+};
+
+template <int D>
+void BodySystem<D>::surface_velocities(const State<D>& state, const Neighbourhood<D>& nb,
+                                       std::vector<Vec<D>>& u) const {
+  const auto& particles = state.particles;
+  u.assign(particles.velocity.begin(), particles.velocity.end());
+  const double s_min = 0.5 * model_.dx();  // no fluid particle's centre lies nearer the outline
+  for (std::size_t b = 0; b < state.bodies.size(); ++b) {
+    if (!model_.bodies[b].no_slip()) continue;
+    const RigidBody<D>& body = state.bodies[b];
+    const RigidSurface<D> surface{{&shapes_[b], body.state.centre, body.state.orientation},
+                                  held_[b].at(state.time), model_.domain};
+    const auto& members = body.members;
+    for_each_particle(members.size(), [&](std::size_t m) {
+      const auto j = static_cast<std::size_t>(members[m]);
+      u[j] = no_slip_velocity(nb, particles.velocity, particles.phase, surface, s_min, j);
+    });
   }
 }
 

@@ -12,6 +12,7 @@
 #include "isph/core/over_ranks.hpp"
 #include "isph/core/reproducible_sum.hpp"
 #include "isph/model/model.hpp"
+#include "isph/operators/operators.hpp"
 #include "isph/output/records.hpp"
 #include "isph/stepping/body_contact.hpp"
 #include "isph/stepping/state.hpp"
@@ -46,6 +47,11 @@ class BodySystem {
   // become the projected ones.
   void project(State<D>& state, std::vector<Vec<D>>& u, bool keep_state, double t);
   bool any_held() const { return any_held_; }
+  bool any_no_slip() const { return any_no_slip_; }
+  // The velocities the viscous term reads: u, with every particle of a no-slip body given the fluid's
+  // velocity extrapolated through its outline (boundaries/body_surface.hpp, Eq. S1), from the bodies' motion
+  // at the start of the step. One process: a distributed run refuses no-slip bodies (Simulation).
+  void surface_velocities(const State<D>& state, const Neighbourhood<D>& nb, std::vector<Vec<D>>& u) const;
   // A held body is a Dirichlet boundary of the implicit viscous solve: its rows read u* = its rigid velocity
   // at t (the right-hand side `rhs` and the guess `u` set there, the scale 0).
   void hold_rows(const State<D>& state, double t, std::vector<Vec<D>>& rhs, std::vector<double>& scale,
@@ -92,6 +98,7 @@ class BodySystem {
   const OverRanks* ranks_ = nullptr;  // the other ranks of a distributed run, or none
   std::vector<HeldMotion<D>> held_;   // one per body; used by fixed and prescribed ones
   bool any_held_ = false;             // a fixed or prescribed body: a Dirichlet row of the implicit solve
+  bool any_no_slip_ = false;          // a body whose surface is "no_slip"
   std::vector<BodyShape<D>> shapes_;  // one per body, in its own frame
   BodyContact<D> contact_;
   std::vector<FluidLoad<D>> loads_;

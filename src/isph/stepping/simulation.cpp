@@ -100,6 +100,8 @@ Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed, std::
       bodies_(model_) {
   if (colour_kernel_.support() > kernel_.support() + 1e-12)
     throw InputError("numerics.colour_kernel: its support must not exceed that of numerics.kernel");
+  if (ranks_ && std::any_of(model_.bodies.begin(), model_.bodies.end(), [](const auto& b) { return b.no_slip(); }))
+    throw InputError("bodies.N.surface = \"no_slip\" is not built for a distributed run yet: run on one process");
   auto& particles = state_.particles;
   if (resumed) {
     if (resumed->bodies.size() != model_.bodies.size())
@@ -233,7 +235,13 @@ void Simulation<D>::find_neighbours() {
     for (std::size_t j = 0; j < points_.size(); ++j) point_id_[j] = state_.particles.id[points_.parent[j]];
   }
   neighbours_.build(points_, kernel_, grid_, own(), ranks_ ? &point_id_ : nullptr);
-  viscous_.find_wall_band(neighbourhood());
+  if (bodies_.any_no_slip()) {  // the particles whose rows' neighbours join the wall band (operators/viscous.hpp)
+    const auto& phase = state_.particles.phase;
+    at_no_slip_body_.resize(phase.size());
+    for (std::size_t i = 0; i < phase.size(); ++i)
+      at_no_slip_body_[i] = phase[i] != fluid_phase && model_.bodies[phase[i]].no_slip();
+  }
+  viscous_.find_wall_band(neighbourhood(), at_no_slip_body_);
 }
 
 template <int D>
@@ -282,7 +290,9 @@ ViscousSolveReport Simulation<D>::predict(double dt) {
   const bool increment = model_.numerics.projection == Projection::incremental;
   ViscousSolveReport report{true, 0, 0.0};
   if (model_.numerics.viscous_step == ViscousStep::explicit_euler) {
-    viscous_.apply(nb, correction_, u, mu, viscous_workspace_, div_tau);
+    // A no-slip body's particles carry the fluid's velocity extrapolated through its outline (Eq. S1).
+    if (bodies_.any_no_slip()) bodies_.surface_velocities(state_, nb, u_surface_);
+    viscous_.apply(nb, correction_, bodies_.any_no_slip() ? u_surface_ : u, mu, viscous_workspace_, div_tau);
     for_each_particle(n, [&](std::size_t i) {
       u_star_[i] = u[i] + dt * ((1.0 / (rho[i] * re)) * div_tau[i] + body_force(i));  // Eq. (13)
     });
