@@ -10,7 +10,8 @@ step 8 on 2 ranks, resumed from its checkpoint on 3 ranks to step 16 and then on
 every step once in its history, a last row within 1e-6 of the one-process run's and snapshots listed in the
 parts they were written in (2, then 3, then 1), the last holding every particle once; two spheres stopped
 at step 10 on 2 ranks and resumed on 3 end with the one-process run's velocities (within 1e-6); a runaway
-velocity stops every rank with status 3 and the same message, the history written so far intact; a rank killed with
+velocity stops every rank with status 3 and the same message, the history written so far intact; a no-slip body
+is refused with status 2 (not built on ranks); a rank killed with
 SIGKILL ends the whole run within 60 s with a non-zero status, the history written so far intact.
 """
 import argparse
@@ -153,6 +154,15 @@ def main():
               f"runaway velocity: every rank's message alike: {messages}")
         check(json.load(open(os.path.join(failing, "summary.json")))["status"] == "failed", "its summary: failed")
         last_row(os.path.join(failing, "history.csv"))  # its header whole
+
+        # A no-slip body, not built on ranks: refused with status 2 and a message naming the key.
+        refused = subprocess.run(mpiexec + [args.isph, "run",
+                                            os.path.join(args.source, "cases/verification/oscillating_cylinder.toml"),
+                                            "--out", os.path.join(tmp, "no_slip"), "--set", "bodies.0.surface=no_slip",
+                                            "--set", "numerics.end_time=0.01", "--threads", "1"],
+                                 env=env, capture_output=True, text=True)
+        check(refused.returncode == 2 and "surface" in refused.stderr and "distributed" in refused.stderr,
+              f"a no-slip body on 2 ranks: exit status {refused.returncode} (2), {refused.stderr.strip()[-160:]!r}")
 
         # A rank killed: the run ends within bounded time, the history intact.
         killed = os.path.join(tmp, "killed")

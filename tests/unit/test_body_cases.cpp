@@ -108,8 +108,9 @@ TEST(BodyCasesErrors, ANoSlipSurfaceOnAFreeBodyOrWithItsViscosityOrTheImplicitSt
   const std::string free = error_of_text(body_case("surface = \"no_slip\"\n"));
   expect_contains(free, "bodies.0.surface");
   expect_contains(free, "fixed or prescribed");
-  expect_contains(error_of_text(body_case("motion = \"fixed\"\nsurface = \"no_slip\"\nviscosity_ratio = 10\n")),
-                  "bodies.0.viscosity_ratio");
+  expect_contains(
+      error_of_text(body_case("motion = \"fixed\"\nsurface = \"no_slip\"\nviscosity_ratio = 10\n")),
+      "bodies.0.viscosity_ratio");
   const std::string implicit = error_of_text(body_case("motion = \"fixed\"\nsurface = \"no_slip\"\n"),
                                              {"numerics.viscous_step=implicit"});
   expect_contains(implicit, "bodies.0.surface");

@@ -1,8 +1,8 @@
 #pragma once
 // A no-slip surface for a held body (model/bodies.hpp, surface = "no_slip"): the velocity each of its
 // particles carries into the viscous term, the fluid's velocity extrapolated through the outline, so that the
-// fluid meets the body's rigid velocity at the outline with its own viscosity and no viscous band (Morris, Fox
-// & Zhu 1997; per particle as Adami, Hu & Adams 2012; docs/decisions.md, "A no-slip surface for held
+// fluid meets the body's rigid velocity at the outline with its own viscosity and no viscous band (Morris,
+// Fox & Zhu 1997; per particle as Adami, Hu & Adams 2012; docs/decisions.md, "A no-slip surface for held
 // bodies"). Written once for D = 2 and 3.
 #include <algorithm>
 #include <cstdint>
@@ -22,8 +22,9 @@ namespace isph {
 // neighbour keeps U_b(x_j). `surface` gives phi(x) (signed, > 0 outside) and U_b(x) as distance(x) and
 // velocity(x).
 template <int D, class Surface>
-Vec<D> no_slip_velocity(const Neighbourhood<D>& nb, const std::vector<Vec<D>>& u, const std::vector<std::int32_t>& phase,
-                        const Surface& surface, double s_min, std::size_t j) {
+Vec<D> no_slip_velocity(const Neighbourhood<D>& nb, const std::vector<Vec<D>>& u,
+                        const std::vector<std::int32_t>& phase, const Surface& surface, double s_min,
+                        std::size_t j) {
   double weight = 0.0, distance = 0.0;
   Vec<D> relative;
   for (auto k = nb.list.begin(j); k < nb.list.end(j); ++k) {

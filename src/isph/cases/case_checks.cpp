@@ -105,7 +105,8 @@ void check_body_keys(const Model<D>& c, std::size_t i, const Origins& origins) {
   if (body.motion != Motion::free)
     for (std::string_view name : kFreeKeys) reject(name, "a body whose motion is not \"free\"");
   if (body.no_slip()) {
-    reject("viscosity_ratio", "a body whose surface is \"no_slip\" (its particles take the fluid's viscosity)");
+    reject("viscosity_ratio",
+           "a body whose surface is \"no_slip\" (its particles take the fluid's viscosity)");
     const std::string key = fmt::format("bodies.{}.surface", i);
     if (!body.held())
       fail(origins, key,

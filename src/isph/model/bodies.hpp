@@ -61,7 +61,8 @@ inline constexpr std::array<Named<Motion>, 3> motion_names{{
 // through the outline (boundaries/body_surface.hpp; docs/decisions.md, "A no-slip surface for held bodies").
 enum class BodySurface { blended, no_slip };
 inline constexpr std::array<Named<BodySurface>, 2> surface_names{{
-    {"blended", BodySurface::blended, "a second fluid of viscosity M, blended across the outline (the paper's)"},
+    {"blended", BodySurface::blended,
+     "a second fluid of viscosity M, blended across the outline (the paper's)"},
     {"no_slip", BodySurface::no_slip,
      "fixed or prescribed bodies: the fluid's velocity extrapolated through the outline, no viscous band"},
 }};

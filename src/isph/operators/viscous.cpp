@@ -35,7 +35,8 @@ void ViscousTerm::apply(const Neighbourhood<D>& nb, const Correction<D>& c, cons
 }
 
 template <int D>
-void ViscousTerm::find_wall_band(const Neighbourhood<D>& nb, const std::vector<std::uint8_t>& at_no_slip_body) {
+void ViscousTerm::find_wall_band(const Neighbourhood<D>& nb,
+                                 const std::vector<std::uint8_t>& at_no_slip_body) {
   if (form != ViscousOperator::nested || band_form != WallBand::pairwise) {
     in_wall_band_.clear();
     return;

@@ -149,8 +149,8 @@ void BodySystem<D>::surface_velocities(const State<D>& state, const Neighbourhoo
   for (std::size_t b = 0; b < state.bodies.size(); ++b) {
     if (!model_.bodies[b].no_slip()) continue;
     const RigidBody<D>& body = state.bodies[b];
-    const RigidSurface<D> surface{{&shapes_[b], body.state.centre, body.state.orientation},
-                                  held_[b].at(state.time), model_.domain};
+    const RigidSurface<D> surface{
+        {&shapes_[b], body.state.centre, body.state.orientation}, held_[b].at(state.time), model_.domain};
     const auto& members = body.members;
     for_each_particle(members.size(), [&](std::size_t m) {
       const auto j = static_cast<std::size_t>(members[m]);

@@ -100,8 +100,13 @@ Simulation<D>::Simulation(Model<D> model, std::optional<State<D>> resumed, std::
       bodies_(model_) {
   if (colour_kernel_.support() > kernel_.support() + 1e-12)
     throw InputError("numerics.colour_kernel: its support must not exceed that of numerics.kernel");
-  if (ranks_ && std::any_of(model_.bodies.begin(), model_.bodies.end(), [](const auto& b) { return b.no_slip(); }))
-    throw InputError("bodies.N.surface = \"no_slip\" is not built for a distributed run yet: run on one process");
+  const auto no_slip =
+      std::find_if(model_.bodies.begin(), model_.bodies.end(), [](auto& b) { return b.no_slip(); });
+  if (ranks_ && no_slip != model_.bodies.end())
+    throw InputError(
+        fmt::format("bodies.{}.surface = \"no_slip\" is not built for a distributed run yet: run it on "
+                    "one process",
+                    no_slip - model_.bodies.begin()));
   auto& particles = state_.particles;
   if (resumed) {
     if (resumed->bodies.size() != model_.bodies.size())
@@ -235,7 +240,8 @@ void Simulation<D>::find_neighbours() {
     for (std::size_t j = 0; j < points_.size(); ++j) point_id_[j] = state_.particles.id[points_.parent[j]];
   }
   neighbours_.build(points_, kernel_, grid_, own(), ranks_ ? &point_id_ : nullptr);
-  if (bodies_.any_no_slip()) {  // the particles whose rows' neighbours join the wall band (operators/viscous.hpp)
+  // The particles whose rows' neighbours join the wall band (operators/viscous.hpp).
+  if (bodies_.any_no_slip()) {
     const auto& phase = state_.particles.phase;
     at_no_slip_body_.resize(phase.size());
     for (std::size_t i = 0; i < phase.size(); ++i)

@@ -132,7 +132,7 @@ class Simulation {
   Correction<D> correction_;
   PressureSystem ppe_;
   std::vector<Vec<D>> u_star_, u_new_, shift_, predictor_rhs_, wall_term_;
-  std::vector<Vec<D>> u_surface_;  // u with the no-slip bodies' particles extrapolated (Eq. S1)
+  std::vector<Vec<D>> u_surface_;              // u with the no-slip bodies' particles extrapolated (Eq. S1)
   std::vector<std::uint8_t> at_no_slip_body_;  // per particle; empty without no-slip bodies
   ViscousWorkspace<D> viscous_workspace_;  // the nested form's first pass
   std::vector<double> viscous_scale_;
