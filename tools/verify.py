@@ -1243,7 +1243,7 @@ the sum of the SPH forces on the body's particles.
 - **oscillating_cylinder** (`oscillating_cylinder.toml`): a disk of diameter D = 1 moving in line with the
   prescribed u(t) = −U sin 2πft (U = 1, f = 0.2) through fluid at rest in a closed 16 × 16 box, Re = UD/ν =
   100, Keulegan–Carpenter number KC = U/(fD) = 5 (Dütsch, Durst, Becker & Lienhart 1998, J. Fluid Mech. 360,
-  249), six periods T = 5 from rest, at D/dx = 16, with `density_relaxation = 0.5` (docs/decisions.md, "Forces
+  249), six periods T = 5 from rest, at D/dx = 24, with `density_relaxation = 0.5` (docs/decisions.md, "Forces
   on a body that moves through its own wake"), the body's `surface = "no_slip"` and the incremental
   projection (docs/decisions.md, "A no-slip surface for held bodies"). Morison's form F = −½ρC_d D|u|u − ρC_i (πD²/4) du/dt is fitted by least
   squares to `fx0` over cycles 4–6 (each row weighted by its dt and taken at the middle of its step, the
